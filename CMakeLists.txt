@@ -1,0 +1,101 @@
+cmake_minimum_required(VERSION 3.22)
+project(rotordyn VERSION 0.1.0 LANGUAGES CXX)
+
+# ---- options -----------------------------------------------------------------------------
+option(ROTORDYN_WERROR   "Treat compiler warnings as errors (CI)" OFF)
+option(ROTORDYN_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(ROTORDYN_FUZZ     "Build libFuzzer targets (needs clang)" OFF)
+option(ROTORDYN_TESTS    "Build unit tests" ON)
+option(ROTORDYN_BENCH    "Build Google Benchmark programs" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+if(ROTORDYN_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(ROTORDYN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ROTORDYN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- dependencies (Debian packages; see scripts/install-deps.sh) --------------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_path(UDUNITS2_INCLUDE_DIR udunits2.h PATH_SUFFIXES udunits2 REQUIRED)
+find_library(UDUNITS2_LIBRARY udunits2 REQUIRED)
+
+# ---- the library: every .cpp under src/rotordyn/<module>/ ---------------------------------
+file(GLOB_RECURSE ROTORDYN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/rotordyn/*.cpp)
+add_library(rotordyn_lib STATIC ${ROTORDYN_SOURCES})
+target_include_directories(rotordyn_lib PUBLIC ${PROJECT_SOURCE_DIR}/src ${UDUNITS2_INCLUDE_DIR})
+target_link_libraries(rotordyn_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+                      fmt::fmt CLI11::CLI11 ${UDUNITS2_LIBRARY})
+target_compile_definitions(rotordyn_lib PUBLIC
+  ROTORDYN_VERSION="${PROJECT_VERSION}"
+  ROTORDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# ---- the command-line program ------------------------------------------------------------
+add_executable(rotordyn apps/rotordyn.cpp)
+target_link_libraries(rotordyn PRIVATE rotordyn_lib)
+set_target_properties(rotordyn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# ---- tests: one GoogleTest program per module folder tests/<module>/ ----------------------
+if(ROTORDYN_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB TEST_MODULE_DIRS LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/tests/*)
+  foreach(dir ${TEST_MODULE_DIRS})
+    if(IS_DIRECTORY ${dir})
+      get_filename_component(mod ${dir} NAME)
+      file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${dir}/*.cpp)
+      if(TEST_SOURCES)
+        add_executable(test_${mod} ${TEST_SOURCES})
+        target_link_libraries(test_${mod} PRIVATE rotordyn_lib GTest::gtest GTest::gtest_main)
+        target_compile_definitions(test_${mod} PRIVATE
+          ROTORDYN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+          ROTORDYN_BINARY="$<TARGET_FILE:rotordyn>")
+        add_dependencies(test_${mod} rotordyn)
+        gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60
+                             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+      endif()
+    endif()
+  endforeach()
+endif()
+
+# ---- benchmarks --------------------------------------------------------------------------
+if(ROTORDYN_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  foreach(src ${BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE rotordyn_lib benchmark::benchmark benchmark::benchmark_main)
+  endforeach()
+endif()
+
+# ---- fuzz targets (clang + libFuzzer) ----------------------------------------------------
+if(ROTORDYN_FUZZ)
+  file(GLOB FUZZ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/*.cpp)
+  foreach(src ${FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE rotordyn_lib)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
