@@ -39,19 +39,59 @@ find_package(PkgConfig REQUIRED)
 find_path(UDUNITS2_INCLUDE_DIR udunits2.h PATH_SUFFIXES udunits2 REQUIRED)
 find_library(UDUNITS2_LIBRARY udunits2 REQUIRED)
 
-# ---- the library: every .cpp under src/rotordyn/<module>/ ---------------------------------
-file(GLOB_RECURSE ROTORDYN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/rotordyn/*.cpp)
-add_library(rotordyn_lib STATIC ${ROTORDYN_SOURCES})
-target_include_directories(rotordyn_lib PUBLIC ${PROJECT_SOURCE_DIR}/src ${UDUNITS2_INCLUDE_DIR})
-target_link_libraries(rotordyn_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
-                      fmt::fmt CLI11::CLI11 ${UDUNITS2_LIBRARY})
-target_compile_definitions(rotordyn_lib PUBLIC
-  ROTORDYN_VERSION="${PROJECT_VERSION}"
-  ROTORDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# ---- the library: one static library per module folder src/rotordyn/<module>/ -------------
+# (non-recursive). Dependencies follow docs/architecture.md; a module only sees the modules
+# it names here, so a broken or unfinished module never breaks the build of another one.
+set(ROTORDYN_MODULE_DEPS
+  "core:"
+  "atmosphere:core"
+  "airfoil:core"
+  "inflow:core"
+  "blade:core"
+  "periodic:core"
+  "rotor:blade,airfoil,inflow,periodic,atmosphere"
+  "trim:rotor,periodic"
+  "io:core"
+  "spec:io,atmosphere,airfoil,inflow,blade,rotor,trim"
+  "app:spec,io,trim,rotor,airfoil,atmosphere")
+set(ROTORDYN_MODULES "")
+foreach(entry ${ROTORDYN_MODULE_DEPS})
+  string(REPLACE ":" ";" parts "${entry}")
+  list(GET parts 0 mod)
+  list(LENGTH parts n)
+  set(deps "")
+  if(n GREATER 1)
+    list(GET parts 1 deps)
+    string(REPLACE "," ";" deps "${deps}")
+  endif()
+  file(GLOB mod_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/rotordyn/${mod}/*.cpp)
+  if(mod_sources)
+    add_library(rotordyn_${mod} STATIC ${mod_sources})
+  else()
+    add_library(rotordyn_${mod} INTERFACE)
+  endif()
+  set(kind PUBLIC)
+  if(NOT mod_sources)
+    set(kind INTERFACE)
+  endif()
+  target_include_directories(rotordyn_${mod} ${kind} ${PROJECT_SOURCE_DIR}/src ${UDUNITS2_INCLUDE_DIR})
+  target_link_libraries(rotordyn_${mod} ${kind} Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+                        fmt::fmt CLI11::CLI11 ${UDUNITS2_LIBRARY})
+  target_compile_definitions(rotordyn_${mod} ${kind}
+    ROTORDYN_VERSION="${PROJECT_VERSION}" ROTORDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  foreach(d ${deps})
+    target_link_libraries(rotordyn_${mod} ${kind} rotordyn_${d})
+  endforeach()
+  list(APPEND ROTORDYN_MODULES ${mod})
+endforeach()
+add_library(rotordyn_lib INTERFACE)
+foreach(mod ${ROTORDYN_MODULES})
+  target_link_libraries(rotordyn_lib INTERFACE rotordyn_${mod})
+endforeach()
 
 # ---- the command-line program ------------------------------------------------------------
 add_executable(rotordyn apps/rotordyn.cpp)
-target_link_libraries(rotordyn PRIVATE rotordyn_lib)
+target_link_libraries(rotordyn PRIVATE rotordyn_app)
 set_target_properties(rotordyn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # ---- tests: one GoogleTest program per module folder tests/<module>/ ----------------------
@@ -66,11 +106,18 @@ if(ROTORDYN_TESTS)
       file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${dir}/*.cpp)
       if(TEST_SOURCES)
         add_executable(test_${mod} ${TEST_SOURCES})
-        target_link_libraries(test_${mod} PRIVATE rotordyn_lib GTest::gtest GTest::gtest_main)
+        if(TARGET rotordyn_${mod})
+          target_link_libraries(test_${mod} PRIVATE rotordyn_${mod})
+        else()
+          target_link_libraries(test_${mod} PRIVATE rotordyn_lib)
+        endif()
+        target_link_libraries(test_${mod} PRIVATE GTest::gtest GTest::gtest_main)
+        if(mod STREQUAL "app")
+          add_dependencies(test_${mod} rotordyn)  # end-to-end tests run the program
+        endif()
         target_compile_definitions(test_${mod} PRIVATE
           ROTORDYN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
-          ROTORDYN_BINARY="$<TARGET_FILE:rotordyn>")
-        add_dependencies(test_${mod} rotordyn)
+          ROTORDYN_BINARY="${PROJECT_BINARY_DIR}/rotordyn")
         gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60
                              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
       endif()
