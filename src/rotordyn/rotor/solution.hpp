@@ -1,0 +1,58 @@
+// Plain value types exchanged between the rotor model and the analyses built on it
+// (trim, loads, sweeps). Frames and signs: docs/conventions.md. SI units, radians.
+#pragma once
+
+#include <array>
+#include <vector>
+
+namespace rotordyn::rotor {
+
+/// Swashplate controls: θ(ψ) = θ0 + θ1c cos ψ + θ1s sin ψ, θ0 quoted at r = 0.75R.
+struct Controls {
+  double theta0_rad = 0.0;
+  double theta1c_rad = 0.0;
+  double theta1s_rad = 0.0;
+};
+
+/// Flight condition seen by the rotor (hub frame).
+struct OperatingPoint {
+  double airspeed_m_s = 0.0;        ///< free-stream speed V relative to the air
+  double alpha_shaft_rad = 0.0;     ///< shaft (disk) angle of attack, positive forward tilt
+  double phi_shaft_rad = 0.0;       ///< lateral shaft tilt (advancing side down positive)
+  double climb_speed_m_s = 0.0;     ///< vertical climb speed (axial flight); used when V = 0
+  double density_kg_m3 = 1.225;
+  double speed_of_sound_m_s = 340.294;
+};
+
+/// Six hub-frame load components: Fx (aft), Fy (advancing side), Fz (up the shaft),
+/// Mx, My, Mz right-handed about those axes.
+struct HubLoads {
+  double Fx_N = 0.0, Fy_N = 0.0, Fz_N = 0.0;
+  double Mx_Nm = 0.0, My_Nm = 0.0, Mz_Nm = 0.0;
+  std::array<double, 6> as_array() const { return {Fx_N, Fy_N, Fz_N, Mx_Nm, My_Nm, Mz_Nm}; }
+};
+
+/// Fourier coefficients x(ψ) = x0 + Σ (cos_n cos nψ + sin_n sin nψ) of one signal.
+struct Harmonic {
+  int n = 0;
+  double cos = 0.0;
+  double sin = 0.0;
+};
+
+/// What one rotor evaluation (periodic response at fixed controls and operating point, with
+/// the inflow made consistent with the thrust) reports to the trim solvers. The rotor
+/// module may carry much more in its own solution type; trim needs only this.
+struct RotorEvaluation {
+  bool converged = false;      ///< periodic response and inflow iteration converged
+  HubLoads hub_mean;           ///< 1/rev-averaged hub loads, hub frame, all blades
+  double thrust_N = 0.0;       ///< = hub_mean.Fz_N
+  double CT = 0.0;             ///< T / (ρ A (ΩR)²)
+  double power_W = 0.0;        ///< shaft power absorbed (> 0 for a helicopter rotor)
+  double torque_Nm = 0.0;      ///< Q = −Mz
+  double mu = 0.0;             ///< advance ratio μ = V cos α / (ΩR)
+  double lambda = 0.0;         ///< mean inflow ratio λ (positive down), incl. μ tan α
+  double lambda_i = 0.0;       ///< mean induced inflow ratio
+  double beta0_rad = 0.0, beta1c_rad = 0.0, beta1s_rad = 0.0;  ///< first-harmonic flap
+};
+
+}  // namespace rotordyn::rotor
