@@ -84,6 +84,14 @@ foreach(entry ${ROTORDYN_MODULE_DEPS})
   endforeach()
   list(APPEND ROTORDYN_MODULES ${mod})
 endforeach()
+# The embedded demo case (rotordyn demo) is generated from the example file it mirrors.
+set(ROTORDYN_DEMO_CASE_FILE ${PROJECT_SOURCE_DIR}/examples/generic/articulated.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ROTORDYN_DEMO_CASE_FILE})
+file(READ ${ROTORDYN_DEMO_CASE_FILE} ROTORDYN_DEMO_CASE)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/demo_case_text.hpp.in
+               ${PROJECT_BINARY_DIR}/generated/rotordyn/app/demo_case_text.hpp @ONLY)
+target_include_directories(rotordyn_app PUBLIC ${PROJECT_BINARY_DIR}/generated)
+
 add_library(rotordyn_lib INTERFACE)
 foreach(mod ${ROTORDYN_MODULES})
   target_link_libraries(rotordyn_lib INTERFACE rotordyn_${mod})

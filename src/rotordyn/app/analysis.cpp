@@ -1,0 +1,412 @@
+#include "rotordyn/app/analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "rotordyn/inflow/inflow.hpp"
+#include "rotordyn/trim/seed001.hpp"
+
+namespace rotordyn::app {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = 180.0 / kPi;
+
+bool has_analysis(const spec::CaseSpec& s, const char* name) {
+  return std::find(s.analyses.begin(), s.analyses.end(), name) != s.analyses.end();
+}
+
+rotor::OperatingPoint operating_point(const spec::CaseSpec& s) {
+  rotor::OperatingPoint op;
+  op.airspeed_m_s = s.flight.airspeed_m_s;
+  op.alpha_shaft_rad = s.flight.alpha_shaft_rad;
+  op.phi_shaft_rad = s.flight.phi_shaft_rad;
+  op.climb_speed_m_s = s.flight.climb_speed_m_s;
+  op.density_kg_m3 = s.atmosphere.density_kg_m3;
+  op.speed_of_sound_m_s = s.atmosphere.speed_of_sound_m_s;
+  return op;
+}
+
+// Seed 001 thrust-moment method inputs (seed 001 Eqs 3–5): constant inflow from Wheatley's
+// equation at the target thrust, coning from the thrust at 0.7R (Eq. 5), α_T = shaft angle.
+trim::Seed001Problem seed001_problem(const spec::CaseSpec& s, const rotor::RotorModel& model,
+                                     const rotor::OperatingPoint& op, double thrust_target_N) {
+  const rotor::RotorSpec& r = s.rotor;
+  if (r.airfoils.stations().size() != 1 || !r.chord_table.empty() || !r.twist_table.empty() ||
+      r.taper_ratio != 1.0) {
+    throw InputError({"", 0, 0, "trim.method"},
+                     "method 'seed001-thrust-moment' models a rectangular blade with linear twist "
+                     "and one airfoil (seed 001); this rotor has tables, taper or several airfoils");
+  }
+  const double R = r.radius_m, e = r.hinge_offset_m, omega = r.rotor_speed_rad_s;
+  const double tip = R * omega, area = kPi * R * R;
+  const double CT = thrust_target_N / (op.density_kg_m3 * area * tip * tip);
+  const double mu = op.airspeed_m_s * std::cos(op.alpha_shaft_rad) / tip;
+  const double lambda_c = op.airspeed_m_s * std::sin(op.alpha_shaft_rad) / tip;
+  const inflow::MomentumInflow in = inflow::uniform_momentum(CT, mu, lambda_c);
+  const double v_i = in.lambda_i * tip;  // seed 001 Eq. 4
+  const double arm = 0.7 * R - e;        // thrust at 0.7R (seed 001 L462–487)
+  const blade::HingeInertia& I = model.hinge_inertia();
+  // seed 001 Eq. 5: sin β0 = (T/b) r̄_T / (Ω² ∫ (e + r̄) r̄ dm) = (T/b) r̄_T / (Ω² (e S_b + I_b))
+  const double sin_beta0 = (thrust_target_N / r.num_blades) * arm /
+                           (omega * omega * (e * I.first_moment_kg_m + I.flap_inertia_kg_m2));
+  trim::Seed001Blade b;
+  b.radius_m = R;
+  b.hinge_offset_m = e;
+  b.chord_m = r.chord_root_m;
+  b.linear_twist_rad = r.linear_twist_rad;
+  b.reference_r_over_R = 0.75;
+  b.airfoil = r.airfoils.stations().front().airfoil;
+  b.omega_rad_s = omega;
+  b.airspeed_m_s = op.airspeed_m_s;
+  b.alpha_tpp_rad = op.alpha_shaft_rad;
+  b.induced_velocity_m_s = v_i;
+  b.coning_rad = std::asin(std::clamp(sin_beta0, -0.5, 0.5));
+  b.density_kg_m3 = op.density_kg_m3;
+  b.speed_of_sound_m_s = op.speed_of_sound_m_s;
+  trim::Seed001Problem p;
+  p.loads = b.function();
+  p.num_blades = r.num_blades;
+  p.thrust_arm_m = arm;
+  p.azimuths = 36;
+  return p;
+}
+
+nlohmann::json loads_json(const rotor::HubLoads& h) {
+  return {{"Fx_N", h.Fx_N}, {"Fy_N", h.Fy_N}, {"Fz_N", h.Fz_N},
+          {"Mx_Nm", h.Mx_Nm}, {"My_Nm", h.My_Nm}, {"Mz_Nm", h.Mz_Nm}};
+}
+
+const char* kComponents[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+const char* kComponentUnits[6] = {"N", "N", "N", "N m", "N m", "N m"};
+
+// Harmonic list {n, component, cos, sin, magnitude}, n ≥ 1 (docs/results.md).
+nlohmann::json harmonics_json(const std::array<std::vector<rotor::Harmonic>, 6>& h,
+                              double relative_floor) {
+  nlohmann::json list = nlohmann::json::array();
+  for (int c = 0; c < 6; ++c) {
+    double scale = 0.0;
+    for (const rotor::Harmonic& x : h[c]) scale = std::max(scale, std::hypot(x.cos, x.sin));
+    for (const rotor::Harmonic& x : h[c]) {
+      if (x.n == 0) continue;
+      const double mag = std::hypot(x.cos, x.sin);
+      if (relative_floor > 0.0 && mag <= relative_floor * scale) continue;
+      list.push_back({{"n", x.n},
+                      {"component", kComponents[c]},
+                      {"cos", x.cos},
+                      {"sin", x.sin},
+                      {"magnitude", mag}});
+    }
+  }
+  return list;
+}
+
+}  // namespace
+
+CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
+  const rotor::RotorModel model(s.rotor);
+  rotor::Workspace workspace(model);
+  CaseOutcome out;
+  out.operating_point = operating_point(s);
+  rotor::Controls controls = s.controls;
+
+  if (has_analysis(s, "trim")) {
+    rotor::ResponseOptions fast = s.response;
+    const trim::RotorEvaluator evaluator = [&](const rotor::OperatingPoint& op,
+                                               const rotor::Controls& c) {
+      return rotor::evaluate(model, op, c, fast, workspace);
+    };
+    const double R = s.rotor.radius_m, tip = model.tip_speed_m_s();
+    if (progress) *progress << "rotordyn: trimming (" << s.trim.options.method << ")...\n";
+    if (s.trim.kind == spec::TrimSpec::Kind::kWindTunnel) {
+      trim::WindTunnelTrimSpec w;
+      w.operating_point = out.operating_point;
+      w.radius_m = R;
+      w.tip_speed_m_s = tip;
+      w.thrust_target = s.trim.thrust_target;
+      w.thrust_value = s.trim.thrust_value;
+      w.solidity = model.solidity();
+      w.moment_target = s.trim.moment_target;
+      w.pitch_moment_Nm = s.trim.pitch_moment_Nm;
+      w.roll_moment_Nm = s.trim.roll_moment_Nm;
+      w.initial = s.trim.initial;
+      if (s.trim.options.method == "seed001-thrust-moment") {
+        const double CT = s.trim.thrust_target == trim::ThrustTarget::kCT
+                              ? s.trim.thrust_value
+                              : s.trim.thrust_value * model.solidity();
+        const double thrust_N = CT * out.operating_point.density_kg_m3 * model.disk_area_m2() * tip * tip;
+        w.seed001 = seed001_problem(s, model, out.operating_point, thrust_N);
+      }
+      out.trim = trim::trim_wind_tunnel(evaluator, w, s.trim.options);
+    } else {
+      trim::FreeFlightTrimSpec f;
+      f.helicopter = s.airframe.helicopter;
+      f.airspeed_m_s = s.flight.airspeed_m_s;
+      f.density_kg_m3 = s.atmosphere.density_kg_m3;
+      f.speed_of_sound_m_s = s.atmosphere.speed_of_sound_m_s;
+      f.radius_m = R;
+      f.tip_speed_m_s = tip;
+      f.lateral = s.trim.lateral;
+      f.initial = s.trim.initial;
+      f.initial_alpha_shaft_rad = s.trim.initial_alpha_shaft_rad.value_or(0.0);
+      out.trim = trim::trim_free_flight(evaluator, f, s.trim.options);
+      out.operating_point.alpha_shaft_rad = out.trim->alpha_shaft_rad;
+      out.operating_point.phi_shaft_rad = out.trim->phi_shaft_rad;
+    }
+    controls = out.trim->controls;
+    out.converged = out.trim->converged;
+    if (progress) {
+      *progress << fmt::format("rotordyn: trim {} after {} iterations ({} rotor evaluations), "
+                               "residual {:.3g}\n",
+                               out.trim->converged ? "converged" : "DID NOT CONVERGE",
+                               out.trim->iterations, out.trim->evaluations,
+                               out.trim->residual_norm);
+    }
+  }
+  // Full response (histories, maps, harmonics) at the final controls.
+  rotor::ResponseOptions full = s.response;
+  out.response = rotor::solve_response(model, out.operating_point, controls, full, workspace);
+  out.converged = out.converged && out.response.converged;
+  return out;
+}
+
+void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDirectory& dir) {
+  nlohmann::json& j = dir.json();
+  j["case"] = s.understood;
+  j["converged"] = o.converged;
+  const rotor::RotorResponse& r = o.response;
+  const double sigma_solidity = rotor::RotorModel(s.rotor).solidity();
+
+  const rotor::Controls& c = o.trim ? o.trim->controls : s.controls;
+  nlohmann::json controls_deg = {{"theta0", c.theta0_rad * kDeg},
+                                 {"theta1c", c.theta1c_rad * kDeg},
+                                 {"theta1s", c.theta1s_rad * kDeg}};
+  nlohmann::json flapping_deg = {{"beta0", r.beta0_rad * kDeg},
+                                 {"beta1c", r.beta1c_rad * kDeg},
+                                 {"beta1s", r.beta1s_rad * kDeg}};
+  nlohmann::json inflow = {{"lambda", r.lambda}, {"lambda_i", r.lambda_i}, {"mu", r.mu}};
+  if (s.rotor.inflow_model == rotor::InflowModel::kDrees) {
+    inflow["drees_kx"] = r.drees_kx;
+    inflow["drees_ky"] = r.drees_ky;
+  }
+
+  if (o.trim) {
+    const trim::TrimResult& t = *o.trim;
+    nlohmann::json tj;
+    tj["converged"] = t.converged;
+    tj["method"] = t.method;
+    tj["type"] = s.trim.kind == spec::TrimSpec::Kind::kWindTunnel ? "wind-tunnel" : "free-flight";
+    tj["iterations"] = t.iterations;
+    tj["rotor_evaluations"] = t.evaluations;
+    tj["revolutions"] = r.revolutions;
+    tj["residual_norm"] = io::json_number(t.residual_norm);
+    nlohmann::json res = nlohmann::json::array();
+    for (const trim::NamedResidual& n : t.residuals) {
+      res.push_back({{"name", n.name}, {"value", io::json_number(n.value)}, {"unit", n.unit},
+                     {"scaled", io::json_number(n.scaled)}, {"converged", n.converged}});
+    }
+    tj["residuals"] = res;
+    tj["message"] = t.message;
+    tj["controls_deg"] = controls_deg;
+    if (t.has_tail_rotor) {
+      tj["tail_rotor"] = {{"thrust_N", t.tail_rotor_thrust_N}};
+      if (t.tail_rotor_collective_rad) {
+        tj["controls_deg"]["tail_rotor"] = *t.tail_rotor_collective_rad * kDeg;
+      }
+    }
+    tj["flapping_deg"] = flapping_deg;
+    tj["inflow"] = inflow;
+    if (s.trim.kind == spec::TrimSpec::Kind::kFreeFlight) {
+      tj["vehicle"] = {{"alpha_shaft_deg", t.alpha_shaft_rad * kDeg},
+                       {"phi_shaft_deg", t.phi_shaft_rad * kDeg}};
+    }
+    tj["power_W"] = r.power_W;
+    tj["torque_Nm"] = r.torque_Nm;
+    tj["thrust_N"] = r.thrust_N;
+    tj["CT"] = r.CT;
+    tj["CT_over_sigma"] = r.CT / sigma_solidity;
+    j["trim"] = tj;
+
+    io::CsvTable hist({{"iteration", "-"}, {"residual_norm", "-"}, {"theta0", "deg"},
+                       {"theta1c", "deg"}, {"theta1s", "deg"}});
+    for (const trim::TrimIteration& it : t.history) {
+      const auto u = [&](std::size_t k) { return k < it.unknowns.size() ? it.unknowns[k] * kDeg : 0.0; };
+      hist.add_row({double(it.iteration), it.residual_norm, u(0), u(1), u(2)});
+    }
+    dir.add_table("trim_convergence.csv", hist);
+  }
+
+  nlohmann::json resp;
+  resp["converged"] = r.converged;
+  resp["newton_iterations"] = r.newton_iterations;
+  resp["revolutions"] = r.revolutions;
+  resp["inflow_iterations"] = r.inflow_iterations;
+  resp["residual_norm"] = io::json_number(r.residual_norm);
+  resp["controls_deg"] = controls_deg;
+  resp["flapping_deg"] = flapping_deg;
+  resp["inflow"] = inflow;
+  resp["power_W"] = r.power_W;
+  resp["thrust_N"] = r.thrust_N;
+  resp["CT"] = r.CT;
+  resp["rotation"] = r.mirrored ? "cw (mirrored at the model boundary)" : "ccw";
+  j["response"] = resp;
+
+  nlohmann::json hub;
+  hub["mean"] = loads_json(r.hub_mean);
+  hub["named"] = {{"thrust_N", r.thrust_N},       {"H_force_N", r.h_force_N},
+                  {"side_force_N", r.side_force_N}, {"pitch_moment_Nm", r.pitch_moment_Nm},
+                  {"roll_moment_Nm", r.roll_moment_Nm}, {"torque_Nm", r.torque_Nm},
+                  {"power_W", r.power_W}};
+  // Harmonics below 1e-12 of the component's largest are numerical noise of identical blades.
+  hub["harmonics"] = harmonics_json(r.hub_harmonics, 1e-12);
+  nlohmann::json blades = nlohmann::json::array();
+  const int N = s.rotor.num_blades;
+  for (int k = 0; k < N; ++k) {
+    // Identical blades: blade k+1 sees ψ_k = ψ + 2πk/N, so its n-th harmonic is blade 1's
+    // rotated by n·2πk/N (docs/conventions.md, "Harmonics").
+    const double shift = 2.0 * kPi * k / N;
+    std::array<std::vector<rotor::Harmonic>, 6> hk = r.blade_root_harmonics;
+    nlohmann::json mean;
+    for (int comp = 0; comp < 6; ++comp) {
+      for (rotor::Harmonic& h : hk[comp]) {
+        const double a = h.n * shift;
+        const double cc = h.cos * std::cos(a) + h.sin * std::sin(a);
+        const double ss = -h.cos * std::sin(a) + h.sin * std::cos(a);
+        h.cos = cc;
+        h.sin = ss;
+        if (h.n == 0) mean[std::string(kComponents[comp]) + "_" + (comp < 3 ? "N" : "Nm")] = h.cos;
+      }
+    }
+    blades.push_back({{"blade", k + 1},
+                      {"frame", "rotating blade frame (x radial, y in the direction of rotation, z up)"},
+                      {"mean", mean},
+                      {"harmonics", harmonics_json(hk, 0.0)}});
+  }
+  hub["blade_root"] = blades;
+  j["hub_loads"] = hub;
+
+  // ---- CSV tables
+  if (s.output.histories && !r.psi_rad.empty()) {
+    std::vector<io::CsvColumn> cols = {{"psi", "deg"}};
+    for (const std::string& name : r.dof_names) cols.push_back({name, "deg"});
+    for (const std::string& name : r.dof_names) cols.push_back({name + "_rate", "deg/rad"});
+    io::CsvTable motion(cols);
+    for (std::size_t jj = 0; jj < r.psi_rad.size(); ++jj) {
+      std::vector<double> row = {r.psi_rad[jj] * kDeg};
+      for (const auto& d : r.dof_rad) row.push_back(d[jj] * kDeg);
+      for (const auto& d : r.dof_rate) row.push_back(d[jj] * kDeg);
+      motion.add_row(row);
+    }
+    dir.add_table("blade_motion.csv", motion);
+
+    std::vector<io::CsvColumn> hc = {{"psi", "deg"}};
+    for (int comp = 0; comp < 6; ++comp) hc.push_back({kComponents[comp], kComponentUnits[comp]});
+    io::CsvTable hubt(hc), roott(hc);
+    for (std::size_t jj = 0; jj < r.hub_history.size(); ++jj) {
+      const rotor::HubLoads& h = r.hub_history[jj];
+      hubt.add_row({r.psi_rad[jj] * kDeg, h.Fx_N, h.Fy_N, h.Fz_N, h.Mx_Nm, h.My_Nm, h.Mz_Nm});
+      const rotor::BladeRootLoads& b = r.blade_root[jj];
+      roott.add_row({r.psi_rad[jj] * kDeg, b.Fx_N, b.Fy_N, b.Fz_N, b.Mx_Nm, b.My_Nm, b.Mz_Nm});
+    }
+    dir.add_table("hub_loads.csv", hubt);
+    dir.add_table("blade_root_loads.csv", roott);
+
+    io::CsvTable harm({{"n", "-"}, {"Fx_cos", "N"}, {"Fx_sin", "N"}, {"Fy_cos", "N"},
+                       {"Fy_sin", "N"}, {"Fz_cos", "N"}, {"Fz_sin", "N"}, {"Mx_cos", "N m"},
+                       {"Mx_sin", "N m"}, {"My_cos", "N m"}, {"My_sin", "N m"},
+                       {"Mz_cos", "N m"}, {"Mz_sin", "N m"}});
+    const std::size_t nh = r.hub_harmonics[0].size();
+    for (std::size_t n = 0; n < nh; ++n) {
+      std::vector<double> row = {double(r.hub_harmonics[0][n].n)};
+      for (int comp = 0; comp < 6; ++comp) {
+        row.push_back(r.hub_harmonics[comp][n].cos);
+        row.push_back(r.hub_harmonics[comp][n].sin);
+      }
+      harm.add_row(row);
+    }
+    dir.add_table("hub_harmonics.csv", harm);
+  }
+  const rotor::AirloadMap& m = r.airloads;
+  if (s.output.airload_map && m.radial > 0) {
+    io::CsvTable map({{"r/R", "-"}, {"psi", "deg"}, {"alpha", "deg"}, {"mach", "-"},
+                      {"cl", "-"}, {"cd", "-"}, {"cm", "-"}, {"Fz", "N/m"}, {"Fx", "N/m"},
+                      {"M", "N m/m"}});
+    for (int jj = 0; jj < m.azimuthal; ++jj) {
+      for (int i = 0; i < m.radial; ++i) {
+        const std::size_t k = static_cast<std::size_t>(jj) * m.radial + i;
+        map.add_row({m.r_over_R[i], m.psi_rad[jj] * kDeg, m.alpha_rad[k] * kDeg, m.mach[k],
+                     m.cl[k], m.cd[k], m.cm[k], m.fz_N_m[k], m.fx_N_m[k], m.m_Nm_m[k]});
+      }
+    }
+    dir.add_table("airload_map.csv", map);
+  }
+  if (s.output.spanwise && m.radial > 0 && m.azimuthal >= 4) {
+    // Spanwise lift and angle of attack at ψ = 0°, 90°, 180°, 270° (nearest samples).
+    std::vector<io::CsvColumn> cols = {{"r/R", "-"}};
+    std::vector<int> js;
+    for (int q = 0; q < 4; ++q) {
+      const int jj = (q * m.azimuthal) / 4;
+      js.push_back(jj);
+      const int deg = static_cast<int>(std::lround(m.psi_rad[jj] * kDeg));
+      cols.push_back({fmt::format("Fz_psi{}", deg), "N/m"});
+    }
+    for (int q = 0; q < 4; ++q) {
+      const int deg = static_cast<int>(std::lround(m.psi_rad[js[q]] * kDeg));
+      cols.push_back({fmt::format("alpha_psi{}", deg), "deg"});
+    }
+    io::CsvTable span(cols);
+    for (int i = 0; i < m.radial; ++i) {
+      std::vector<double> row = {m.r_over_R[i]};
+      for (int jj : js) row.push_back(m.fz_N_m[static_cast<std::size_t>(jj) * m.radial + i]);
+      for (int jj : js) row.push_back(m.alpha_rad[static_cast<std::size_t>(jj) * m.radial + i] * kDeg);
+      span.add_row(row);
+    }
+    dir.add_table("spanwise.csv", span);
+  }
+}
+
+void print_summary(const spec::CaseSpec& s, const CaseOutcome& o, std::ostream& out) {
+  const rotor::RotorResponse& r = o.response;
+  const rotor::Controls& c = o.trim ? o.trim->controls : s.controls;
+  out << fmt::format("rotordyn {}: case '{}'\n", ROTORDYN_VERSION, s.name);
+  if (o.trim) {
+    const trim::TrimResult& t = *o.trim;
+    out << fmt::format("  trim        {} ({}), {} iterations, {} rotor evaluations, residual {:.2e}\n",
+                       t.converged ? "converged" : "NOT CONVERGED", t.method, t.iterations,
+                       t.evaluations, t.residual_norm);
+    if (!t.converged) out << "  " << t.message << "\n";
+    if (s.trim.kind == spec::TrimSpec::Kind::kFreeFlight) {
+      out << fmt::format("  attitude    alpha_shaft {:.3f} deg   phi_shaft {:.3f} deg\n",
+                         t.alpha_shaft_rad * kDeg, t.phi_shaft_rad * kDeg);
+    }
+    if (t.has_tail_rotor) out << fmt::format("  tail rotor  thrust {:.1f} N\n", t.tail_rotor_thrust_N);
+  }
+  out << fmt::format("  controls    theta0 {:.3f} deg   theta1c {:.3f} deg   theta1s {:.3f} deg\n",
+                     c.theta0_rad * kDeg, c.theta1c_rad * kDeg, c.theta1s_rad * kDeg);
+  out << fmt::format("  flapping    beta0 {:.3f} deg    beta1c {:.3f} deg    beta1s {:.3f} deg\n",
+                     r.beta0_rad * kDeg, r.beta1c_rad * kDeg, r.beta1s_rad * kDeg);
+  out << fmt::format("  inflow      mu {:.4f}   lambda {:.5f}   lambda_i {:.5f}\n", r.mu, r.lambda,
+                     r.lambda_i);
+  out << fmt::format("  rotor       thrust {:.1f} N   CT {:.6f}   torque {:.1f} N m   power {:.1f} kW\n",
+                     r.thrust_N, r.CT, r.torque_Nm, r.power_W / 1000.0);
+  const int N = s.rotor.num_blades;
+  out << fmt::format("  hub loads at {}/rev (hub frame; magnitude of cos/sin pair):\n", N);
+  for (int k = 1; k <= 2; ++k) {
+    std::string line = fmt::format("    {:>2}/rev  ", k * N);
+    for (int comp = 0; comp < 6; ++comp) {
+      double mag = 0.0;
+      for (const rotor::Harmonic& h : r.hub_harmonics[comp]) {
+        if (h.n == k * N) mag = std::hypot(h.cos, h.sin);
+      }
+      line += fmt::format("{} {:.4g} {}  ", kComponents[comp], mag, kComponentUnits[comp]);
+    }
+    out << line << "\n";
+  }
+}
+
+}  // namespace rotordyn::app
