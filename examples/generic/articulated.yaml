@@ -40,8 +40,11 @@ airframe:
   drag_area: "2.0 m^2"
   hub_height: "1.8 m"
   tail_rotor:
-    arm: "9.0 m"
-    height: "1.5 m"
+    arm: "9.0 m"                # tail-rotor hub aft of the c.g.
+    height: "1.5 m"             # tail-rotor hub above the c.g.
+    radius: "1.4 m"             # for the tail-rotor collective estimate
+    tip_speed: "200 m/s"
+    solidity: 0.15
 
 trim:
   type: free-flight

@@ -1,0 +1,205 @@
+// End-to-end tests of the `rotordyn` program: commands, exit statuses and the results
+// contract of INTERFACE.md / docs/results.md. Each test runs the real binary.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunResult {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs the program with `args` (already shell-quoted where needed) from the source dir.
+RunResult run(const std::string& args) {
+  static int counter = 0;
+  const fs::path dir = fs::temp_directory_path() / ("rotordyn_cli_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path out = dir / ("out" + std::to_string(counter));
+  const fs::path err = dir / ("err" + std::to_string(counter++));
+  const std::string cmd = std::string("cd ") + ROTORDYN_SOURCE_DIR + " && " + ROTORDYN_BINARY +
+                          " " + args + " >" + out.string() + " 2>" + err.string();
+  const int raw = std::system(cmd.c_str());
+  RunResult r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("rotordyn_cli_" + std::to_string(getpid())) / name;
+  fs::remove_all(p);
+  return p;
+}
+
+nlohmann::json results(const fs::path& dir) {
+  std::ifstream in(dir / "results.json");
+  return nlohmann::json::parse(in);
+}
+
+fs::path write_case(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("rotordyn_cli_" + std::to_string(getpid())) / name;
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+  return p;
+}
+
+}  // namespace
+
+TEST(Cli, VersionAndHelp) {
+  const RunResult v = run("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_NE(v.out.find("rotordyn "), std::string::npos);
+  const RunResult h = run("--help");
+  EXPECT_EQ(h.status, 0);
+  for (const char* cmd : {"demo", "run", "check", "plot", "airfoil"}) {
+    EXPECT_NE(h.out.find(cmd), std::string::npos) << cmd;
+  }
+  EXPECT_EQ(run("no-such-command").status, 2);
+}
+
+// INTERFACE.md: `rotordyn demo` runs the embedded default case and writes results.json with
+// the required trim and hub_loads keys.
+TEST(Cli, DemoWritesTheResultsContract) {
+  const fs::path out = scratch("demo");
+  const RunResult r = run("demo --quiet -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << "--quiet must silence progress: " << r.err;
+  EXPECT_NE(r.out.find("controls"), std::string::npos);
+  EXPECT_NE(r.out.find("/rev"), std::string::npos);
+  const nlohmann::json j = results(out);
+  EXPECT_TRUE(j.contains("rotordyn_version"));
+  EXPECT_TRUE(j.contains("case"));
+  const nlohmann::json& t = j.at("trim");
+  for (const char* k : {"converged", "method", "iterations", "residual_norm", "controls_deg",
+                        "flapping_deg", "inflow", "vehicle", "power_W", "thrust_N", "CT"}) {
+    EXPECT_TRUE(t.contains(k)) << k;
+  }
+  EXPECT_TRUE(t.at("converged").get<bool>());
+  for (const char* k : {"theta0", "theta1c", "theta1s", "tail_rotor"}) {
+    EXPECT_TRUE(t.at("controls_deg").contains(k)) << k;
+  }
+  for (const char* k : {"alpha_shaft_deg", "phi_shaft_deg"}) {
+    EXPECT_TRUE(t.at("vehicle").contains(k)) << k;
+  }
+  const nlohmann::json& h = j.at("hub_loads");
+  for (const char* k : {"Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"}) {
+    EXPECT_TRUE(h.at("mean").contains(k)) << k;
+  }
+  ASSERT_FALSE(h.at("harmonics").empty());
+  for (const nlohmann::json& e : h.at("harmonics")) {
+    for (const char* k : {"n", "component", "cos", "sin", "magnitude"}) EXPECT_TRUE(e.contains(k));
+  }
+  EXPECT_EQ(h.at("blade_root").size(), 4u);
+  // A trimmed helicopter's rotor carries about its weight: T cos(α) ≈ W = 73.5 kN (demo case).
+  EXPECT_NEAR(t.at("thrust_N").get<double>() / 73500.0, 1.0, 0.05);
+  for (const char* f : {"blade_motion.csv", "hub_loads.csv", "blade_root_loads.csv",
+                        "airload_map.csv", "spanwise.csv", "trim_convergence.csv"}) {
+    EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+  }
+  // CSV headers carry units in brackets (INTERFACE.md).
+  std::ifstream csv(out / "hub_loads.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("psi [deg],Fx [N]", 0), 0u) << header;
+}
+
+// The embedded demo case is the example file (generated from it at build time).
+TEST(Cli, DemoCaseIsTheExampleFile) {
+  const fs::path out = scratch("demo-vs-run");
+  const RunResult a = run("run --quiet examples/generic/articulated.yaml -o " + out.string());
+  ASSERT_EQ(a.status, 0) << a.err;
+  const fs::path out2 = scratch("demo-vs-run-2");
+  ASSERT_EQ(run("demo --quiet -o " + out2.string()).status, 0);
+  EXPECT_EQ(results(out).at("trim").at("controls_deg"), results(out2).at("trim").at("controls_deg"));
+}
+
+// issue 3: `--set flight.mu=0.1|0.2|0.3` must work on the seed 004 example.
+TEST(Cli, SetOverridesTheAdvanceRatio) {
+  double last_alpha = -1.0;
+  for (const char* mu : {"0.1", "0.2", "0.3"}) {
+    const fs::path out = scratch(std::string("seed004-") + mu);
+    const RunResult r = run(std::string("run --quiet examples/seed004/baseline.yaml --set flight.mu=") +
+                      mu + " -o " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = results(out);
+    EXPECT_DOUBLE_EQ(j.at("case").at("flight").at("mu").get<double>(), std::stod(mu));
+    const double alpha = j.at("trim").at("vehicle").at("alpha_shaft_deg").get<double>();
+    EXPECT_GT(alpha, last_alpha) << "seed 004 Fig. 5: the shaft angle grows with μ";
+    last_alpha = alpha;
+  }
+}
+
+TEST(Cli, CheckPrintsTheCaseInSI) {
+  const RunResult r = run("check examples/hsh/150kt.yaml");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  // seed 001: R = 28 ft = 8.5344 m, Ω = 222 rpm = 23.2478 rad/s.
+  EXPECT_NEAR(j.at("rotor").at("radius").get<double>(), 8.5344, 1e-9);
+  EXPECT_NEAR(j.at("rotor").at("speed").get<double>(), 23.2478, 1e-4);
+}
+
+// INTERFACE.md: bad input exits 2, names file, line, key and expectation, writes nothing.
+TEST(Cli, BadInputExitsTwoAndWritesNothing) {
+  const fs::path bad = write_case("bad-radius.yaml",
+                                  "extends: " + std::string(ROTORDYN_SOURCE_DIR) +
+                                      "/examples/seed004/baseline.yaml\nrotor:\n  radius: \"3 kg\"\n");
+  const fs::path out = scratch("bad");
+  const RunResult r = run("run " + bad.string() + " -o " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("bad-radius.yaml:3:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("rotor.radius"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("length"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out)) << "nothing may be written for bad input";
+
+  const RunResult s = run("run examples/seed004/baseline.yaml --set rotor.radiuss=3 -o " + out.string());
+  EXPECT_EQ(s.status, 2);
+  EXPECT_NE(s.err.find("radius"), std::string::npos) << "did-you-mean hint: " << s.err;
+  EXPECT_FALSE(fs::exists(out));
+
+  EXPECT_EQ(run("run no/such/file.yaml -o " + out.string()).status, 2);
+  EXPECT_EQ(run("plot " + out.string()).status, 2);
+}
+
+// INTERFACE.md: a case that cannot trim ends with exit 1, results written with
+// converged: false, its best iterate and residuals, never NaN. C_T/σ = 0.4 is far beyond
+// the stall of the NACA 0012 table.
+TEST(Cli, UntrimmableCaseExitsOneWithBestIterate) {
+  const fs::path c = write_case("stall.yaml",
+                                "extends: " + std::string(ROTORDYN_SOURCE_DIR) +
+                                    "/examples/hsh/aircraft.yaml\n"
+                                    "analysis: [trim]\n"
+                                    "flight: {speed: \"100 kt\", shaft_angle: \"5 deg\"}\n"
+                                    "trim: {type: wind-tunnel, CT_over_sigma: 0.28, max_iterations: 15}\n");
+  const fs::path out = scratch("stall");
+  const RunResult r = run("run --quiet " + c.string() + " -o " + out.string());
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  const nlohmann::json j = results(out);
+  EXPECT_FALSE(j.at("trim").at("converged").get<bool>());
+  EXPECT_FALSE(j.at("converged").get<bool>());
+  EXPECT_TRUE(j.at("trim").at("controls_deg").at("theta0").is_number());
+  bool named = false;
+  for (const nlohmann::json& res : j.at("trim").at("residuals")) {
+    if (!res.at("converged").get<bool>()) named = res.at("name").get<std::string>().size() > 0;
+  }
+  EXPECT_TRUE(named) << "the residual that did not converge is named";
+}
