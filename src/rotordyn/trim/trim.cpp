@@ -1,0 +1,334 @@
+// Wind-tunnel and free-flight trim (docs/theory/trim.md).
+#include "rotordyn/trim/trim.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+#include "rotordyn/core/error.hpp"
+#include "rotordyn/inflow/inflow.hpp"
+#include "rotordyn/trim/seed001.hpp"
+
+namespace rotordyn::trim {
+
+namespace {
+
+[[noreturn]] void bad(const std::string& what) {
+  throw InputError(SourceLocation{"", 0, 0, "flight.trim"}, what);
+}
+
+/// Caches every evaluation so that the result reports the rotor state at the returned point.
+struct EvaluationLog {
+  std::vector<std::pair<Eigen::VectorXd, rotor::RotorEvaluation>> entries;
+  const rotor::RotorEvaluation* find(const Eigen::VectorXd& x) const {
+    for (auto it = entries.rbegin(); it != entries.rend(); ++it) {
+      if (it->first.size() == x.size() && it->first == x) return &it->second;
+    }
+    return nullptr;
+  }
+};
+
+bool finite(const rotor::RotorEvaluation& e) {
+  const auto h = e.hub_mean.as_array();
+  for (double v : h) {
+    if (!std::isfinite(v)) return false;
+  }
+  return std::isfinite(e.torque_Nm) && std::isfinite(e.CT) && std::isfinite(e.beta1c_rad) &&
+         std::isfinite(e.beta1s_rad);
+}
+
+SolverOptions solver_options(const TrimOptions& o, std::vector<double> unknown_scale,
+                             std::vector<double> residual_scale) {
+  SolverOptions s;
+  s.tolerance = o.tolerance;
+  s.max_iterations = o.max_iterations;
+  s.fd_relative_step = o.fd_relative_step;
+  s.refresh_every = o.refresh_every;
+  s.unknown_scale = std::move(unknown_scale);
+  s.residual_scale = std::move(residual_scale);
+  return s;
+}
+
+void check_options(const TrimOptions& o) {
+  if (o.method != "newton-broyden" && o.method != "seed001-thrust-moment") {
+    bad(fmt::format("unknown trim method '{}' (expected newton-broyden or seed001-thrust-moment)",
+                    o.method));
+  }
+  if (!(o.tolerance > 0.0) || o.max_iterations < 1 || !(o.control_scale_rad > 0.0)) {
+    bad("trim options: tolerance and control_scale_rad must be > 0, max_iterations >= 1");
+  }
+}
+
+/// Copies the solver outcome into a TrimResult (names, units, scales).
+void fill_from_solver(TrimResult& res, const SolverResult& sol,
+                      const std::vector<std::string>& names, const std::vector<std::string>& units,
+                      const std::vector<double>& scales, double tolerance) {
+  res.converged = sol.converged;
+  res.iterations = sol.iterations;
+  res.residual_norm = sol.residual_norm;
+  res.residuals.clear();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const double v = sol.residuals[static_cast<Eigen::Index>(i)];
+    const double sc = v / scales[i];
+    res.residuals.push_back({names[i], v, units[i], sc, std::abs(sc) <= tolerance});
+  }
+  for (const auto& h : sol.history) {
+    res.history.push_back(
+        {h.iteration, h.residual_norm, std::vector<double>(h.x.data(), h.x.data() + h.x.size())});
+  }
+  res.message = sol.message;
+}
+
+void finish_message(TrimResult& res) {
+  if (res.converged) return;
+  const auto names = res.unconverged();
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  if (!list.empty()) res.message += fmt::format("; not converged: {}", list);
+}
+
+}  // namespace
+
+std::vector<std::string> TrimResult::unconverged() const {
+  std::vector<std::string> out;
+  for (const auto& r : residuals) {
+    if (!r.converged) out.push_back(r.name);
+  }
+  if (!rotor.converged) out.push_back("rotor_response");
+  return out;
+}
+
+// ---- wind-tunnel trim ------------------------------------------------------------------------
+
+TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrimSpec& spec,
+                            const TrimOptions& options) {
+  check_options(options);
+  if (!evaluate) bad("wind-tunnel trim needs a rotor evaluator");
+  if (!(spec.radius_m > 0.0) || !(spec.tip_speed_m_s > 0.0)) {
+    bad("wind-tunnel trim needs radius_m > 0 and tip_speed_m_s > 0");
+  }
+  if (!std::isfinite(spec.thrust_value)) bad("the thrust target must be finite");
+  if (spec.thrust_target == ThrustTarget::kCTOverSigma && !(spec.solidity > 0.0)) {
+    bad("a C_T/sigma target needs the solidity (> 0)");
+  }
+  const bool over_sigma = spec.thrust_target == ThrustTarget::kCTOverSigma;
+  const double sigma = over_sigma ? spec.solidity : 1.0;
+  const double ct_target = spec.thrust_value * sigma;
+  const double force_scale = spec.operating_point.density_kg_m3 * std::numbers::pi * spec.radius_m *
+                             spec.radius_m * spec.tip_speed_m_s * spec.tip_speed_m_s;
+
+  TrimResult res;
+  res.method = options.method;
+  res.alpha_shaft_rad = spec.operating_point.alpha_shaft_rad;
+  res.phi_shaft_rad = spec.operating_point.phi_shaft_rad;
+  res.unknown_names = {"theta0", "theta1c", "theta1s"};
+
+  if (options.method == "seed001-thrust-moment") {
+    if (!spec.seed001) bad("method seed001-thrust-moment needs WindTunnelTrimSpec::seed001");
+    if (spec.moment_target != MomentTarget::kZeroFlapping) {
+      bad("method seed001-thrust-moment trims to zero first-harmonic flapping only");
+    }
+    TrimResult s =
+        trim_thrust_moment_seed001(*spec.seed001, ct_target * force_scale, spec.initial, options);
+    s.alpha_shaft_rad = res.alpha_shaft_rad;
+    s.phi_shaft_rad = res.phi_shaft_rad;
+    s.rotor = evaluate(spec.operating_point, s.controls);
+    ++s.evaluations;
+    s.converged = s.converged && s.rotor.converged;
+    finish_message(s);
+    return s;
+  }
+
+  const bool zero_flap = spec.moment_target == MomentTarget::kZeroFlapping;
+  const double moment_scale = force_scale * spec.radius_m * std::max(std::abs(ct_target), 1e-4);
+  const double thrust_scale = std::max(std::abs(spec.thrust_value), 1e-4);
+  const std::vector<std::string> names = {over_sigma ? "CT_over_sigma" : "CT",
+                                          zero_flap ? "beta1c" : "pitch_moment",
+                                          zero_flap ? "beta1s" : "roll_moment"};
+  const std::vector<std::string> units = {"-", zero_flap ? "rad" : "N m",
+                                          zero_flap ? "rad" : "N m"};
+  const std::vector<double> rscale = {thrust_scale, zero_flap ? 1.0 : moment_scale,
+                                      zero_flap ? 1.0 : moment_scale};
+
+  EvaluationLog log;
+  int evaluations = 0;
+  auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    const rotor::Controls u{x[0], x[1], x[2]};
+    ++evaluations;
+    rotor::RotorEvaluation e = evaluate(spec.operating_point, u);
+    if (!finite(e)) return false;
+    r.resize(3);
+    r[0] = e.CT / sigma - spec.thrust_value;
+    if (zero_flap) {
+      r[1] = e.beta1c_rad;
+      r[2] = e.beta1s_rad;
+    } else {
+      r[1] = e.hub_mean.My_Nm - spec.pitch_moment_Nm;
+      r[2] = -e.hub_mean.Mx_Nm - spec.roll_moment_Nm;
+    }
+    log.entries.emplace_back(x, e);
+    return true;
+  };
+  Eigen::VectorXd x0(3);
+  x0 << spec.initial.theta0_rad, spec.initial.theta1c_rad, spec.initial.theta1s_rad;
+  const double cs = options.control_scale_rad;
+  SolverResult sol;
+  try {
+    sol = solve_nonlinear(residual, x0, solver_options(options, {cs, cs, cs}, rscale));
+  } catch (const ConvergenceError& e) {
+    res.message = e.what();
+    res.controls = spec.initial;
+    res.evaluations = evaluations;
+    res.residuals = {{names[0], 0.0, units[0], 0.0, false}};
+    return res;
+  }
+  fill_from_solver(res, sol, names, units, rscale, options.tolerance);
+  res.evaluations = evaluations;
+  res.controls = {sol.x[0], sol.x[1], sol.x[2]};
+  if (const auto* e = log.find(sol.x)) res.rotor = *e;
+  res.converged = res.converged && res.rotor.converged;
+  finish_message(res);
+  return res;
+}
+
+// ---- free-flight trim ------------------------------------------------------------------------
+
+VehicleBalance vehicle_balance(const FreeFlightTrimSpec& spec, const rotor::RotorEvaluation& e,
+                               double alpha, double phi) {
+  const Helicopter& h = spec.helicopter;
+  const double q = 0.5 * spec.density_kg_m3 * spec.airspeed_m_s * spec.airspeed_m_s;
+  const double D = q * h.drag_area_m2, W = h.weight_N;
+  const double ca = std::cos(alpha), sa = std::sin(alpha), cp = std::cos(phi), sp = std::sin(phi);
+  const rotor::HubLoads& L = e.hub_mean;
+  VehicleBalance b;
+  // Yaw balance about the c.g.: Mz_hub + x_h F_y + l_tr T_tr = 0 (T_tr along +y, hub axes).
+  if (h.tail_rotor)
+    b.tail_rotor_thrust_N = -(L.Mz_Nm + h.hub_offset_aft_m * L.Fy_N) / h.tail_rotor->arm_m;
+  const double Ttr = b.tail_rotor_thrust_N;
+  // Forces in hub axes: weight −W(sin α, −cos α sin φ, cos α cos φ), fuselage drag
+  // D(cos α, sin α sin φ, −sin α cos φ) (seed 004 Eqs 6–7 for φ = 0).
+  b.force_x_N = L.Fx_N + D * ca - W * sa;
+  b.force_y_N = L.Fy_N + Ttr + D * sa * sp + W * ca * sp;
+  b.force_z_N = L.Fz_N - D * sa * cp - W * ca * cp;
+  // Moments about the c.g. (seed 004 Eqs 8–9): hub at (x_h, 0, h), tail rotor at (l_tr, 0, h_tr).
+  const double fus = q * h.drag_area_m2 * spec.radius_m;  // ½ρV² f R (reading: A = f)
+  const double htr = h.tail_rotor ? h.tail_rotor->height_m : 0.0;
+  b.moment_x_Nm = L.Mx_Nm - h.hub_height_m * L.Fy_N - htr * Ttr + h.fuselage_CMx * fus;
+  b.moment_y_Nm =
+      L.My_Nm + h.hub_height_m * L.Fx_N - h.hub_offset_aft_m * L.Fz_N + h.fuselage_CMy * fus;
+  return b;
+}
+
+TrimResult trim_free_flight(const RotorEvaluator& evaluate, const FreeFlightTrimSpec& spec,
+                            const TrimOptions& options) {
+  check_options(options);
+  if (options.method != "newton-broyden") {
+    bad(fmt::format("free-flight trim supports method newton-broyden only (got '{}')",
+                    options.method));
+  }
+  if (!evaluate) bad("free-flight trim needs a rotor evaluator");
+  const Helicopter& h = spec.helicopter;
+  if (!(h.weight_N > 0.0) || !(h.drag_area_m2 >= 0.0) || !std::isfinite(h.hub_height_m) ||
+      !std::isfinite(h.hub_offset_aft_m) || !(spec.radius_m > 0.0) || !(spec.tip_speed_m_s > 0.0) ||
+      !(spec.density_kg_m3 > 0.0)) {
+    bad("free-flight trim needs weight > 0, drag area >= 0, finite hub position, radius, tip speed "
+        "and density > 0");
+  }
+  if (!(spec.airspeed_m_s >= 0.0) || !std::isfinite(spec.airspeed_m_s)) {
+    bad(fmt::format("airspeed must be >= 0 (got {} m/s)", spec.airspeed_m_s));
+  }
+  if (h.tail_rotor && !(h.tail_rotor->arm_m > 0.0)) bad("the tail-rotor arm must be > 0");
+
+  const int n = spec.lateral ? 5 : 4;
+  const double W = h.weight_N, WR = h.weight_N * spec.radius_m;
+  std::vector<std::string> names = {"force_shaft", "force_aft", "pitch_moment", "roll_moment"};
+  std::vector<std::string> units = {"N", "N", "N m", "N m"};
+  std::vector<double> rscale = {W, W, WR, WR};
+  const double cs = options.control_scale_rad;
+  std::vector<double> xscale = {cs, cs, cs, cs};
+  if (spec.lateral) {
+    names.push_back("side_force");
+    units.push_back("N");
+    rscale.push_back(W);
+    xscale.push_back(cs);
+  }
+  TrimResult res;
+  res.method = options.method;
+  res.unknown_names = {"theta0", "theta1c", "theta1s", "alpha_shaft"};
+  if (spec.lateral) res.unknown_names.push_back("phi_shaft");
+  res.has_tail_rotor = h.tail_rotor.has_value();
+
+  auto op_of = [&](const Eigen::VectorXd& x) {
+    rotor::OperatingPoint op;
+    op.airspeed_m_s = spec.airspeed_m_s;
+    op.alpha_shaft_rad = x[3];
+    op.phi_shaft_rad = spec.lateral ? x[4] : 0.0;
+    op.density_kg_m3 = spec.density_kg_m3;
+    op.speed_of_sound_m_s = spec.speed_of_sound_m_s;
+    return op;
+  };
+  EvaluationLog log;
+  int evaluations = 0;
+  auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    const rotor::OperatingPoint op = op_of(x);
+    ++evaluations;
+    const rotor::RotorEvaluation e = evaluate(op, rotor::Controls{x[0], x[1], x[2]});
+    if (!finite(e)) return false;
+    const VehicleBalance b = vehicle_balance(spec, e, op.alpha_shaft_rad, op.phi_shaft_rad);
+    r.resize(n);
+    r[0] = b.force_z_N;
+    r[1] = b.force_x_N;
+    r[2] = b.moment_y_Nm;
+    r[3] = b.moment_x_Nm;
+    if (spec.lateral) r[4] = b.force_y_N;
+    log.entries.emplace_back(x, e);
+    return true;
+  };
+  const double D =
+      0.5 * spec.density_kg_m3 * spec.airspeed_m_s * spec.airspeed_m_s * h.drag_area_m2;
+  Eigen::VectorXd x0(n);
+  x0[0] = spec.initial.theta0_rad;
+  x0[1] = spec.initial.theta1c_rad;
+  x0[2] = spec.initial.theta1s_rad;
+  // Start-up attitude (seed 001 Eq. 1 with D_R = 0) unless one is given.
+  x0[3] = spec.initial_alpha_shaft_rad != 0.0 ? spec.initial_alpha_shaft_rad : std::atan(D / W);
+  if (spec.lateral) x0[4] = 0.0;
+  SolverResult sol;
+  try {
+    sol = solve_nonlinear(residual, x0, solver_options(options, xscale, rscale));
+  } catch (const ConvergenceError& e) {
+    res.message = e.what();
+    res.controls = spec.initial;
+    res.evaluations = evaluations;
+    return res;
+  }
+  fill_from_solver(res, sol, names, units, rscale, options.tolerance);
+  res.evaluations = evaluations;
+  res.controls = {sol.x[0], sol.x[1], sol.x[2]};
+  res.alpha_shaft_rad = sol.x[3];
+  res.phi_shaft_rad = spec.lateral ? sol.x[4] : 0.0;
+  if (const auto* e = log.find(sol.x)) res.rotor = *e;
+  const VehicleBalance b = vehicle_balance(spec, res.rotor, res.alpha_shaft_rad, res.phi_shaft_rad);
+  res.tail_rotor_thrust_N = b.tail_rotor_thrust_N;
+  if (h.tail_rotor && h.tail_rotor->model) {
+    // Tail-rotor collective from C_T/(σa) = θ/6 (1 + 3μ²/2) − λ/4 with uniform momentum λ
+    // (edgewise flow, λ_c = 0; Johnson ch. 5).
+    const TailRotorModel& m = *h.tail_rotor->model;
+    if (m.radius_m > 0.0 && m.tip_speed_m_s > 0.0 && m.solidity > 0.0 && m.lift_slope > 0.0) {
+      const double ct =
+          std::abs(b.tail_rotor_thrust_N) / (spec.density_kg_m3 * std::numbers::pi * m.radius_m *
+                                             m.radius_m * m.tip_speed_m_s * m.tip_speed_m_s);
+      const double mu = spec.airspeed_m_s / m.tip_speed_m_s;
+      const double lam = inflow::uniform_momentum(ct, mu, 0.0).lambda;
+      res.tail_rotor_collective_rad =
+          6.0 * (ct / (m.solidity * m.lift_slope) + lam / 4.0) / (1.0 + 1.5 * mu * mu);
+    }
+  }
+  res.converged = res.converged && res.rotor.converged;
+  finish_message(res);
+  return res;
+}
+
+}  // namespace rotordyn::trim

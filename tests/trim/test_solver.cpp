@@ -1,0 +1,108 @@
+// Generic nonlinear solver on analytic problems (docs/theory/trim.md, "Solver").
+#include "rotordyn/trim/nonlinear_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rotordyn/core/error.hpp"
+
+namespace rotordyn::trim {
+namespace {
+
+// Rosenbrock's function written as residuals r = (10 (x2 − x1²), 1 − x1); the root is (1, 1)
+// (classic start (−1.2, 1), Moré, Garbow & Hillstrom 1981, problem 1).
+TEST(NonlinearSolver, RosenbrockResiduals) {
+  auto F = [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    r.resize(2);
+    r << 10.0 * (x[1] - x[0] * x[0]), 1.0 - x[0];
+    return true;
+  };
+  Eigen::VectorXd x0(2);
+  x0 << -1.2, 1.0;
+  const SolverResult s = solve_nonlinear(F, x0);
+  ASSERT_TRUE(s.converged) << s.message;
+  EXPECT_NEAR(s.x[0], 1.0, 1e-8);
+  EXPECT_NEAR(s.x[1], 1.0, 1e-8);
+  EXPECT_EQ(s.history.front().iteration, 0);
+  EXPECT_EQ(static_cast<int>(s.history.size()), s.iterations + 1);
+  EXPECT_LE(s.history.back().residual_norm, 1e-10);
+}
+
+// A linear system is solved by one Newton step: initial evaluation + n forward differences +
+// one trial = n + 2 evaluations.
+TEST(NonlinearSolver, LinearSystemOneNewtonStep) {
+  Eigen::Matrix3d A;
+  A << 4, -1, 0.5, 2, 5, -1, -0.3, 1, 3;
+  const Eigen::Vector3d b(1.0, -2.0, 0.5);
+  auto F = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    r = A * x - b;
+    return true;
+  };
+  SolverOptions opt;
+  opt.tolerance = 1e-9;
+  opt.max_scaled_step = 10.0;
+  const SolverResult s = solve_nonlinear(F, Eigen::VectorXd::Zero(3), opt);
+  ASSERT_TRUE(s.converged) << s.message;
+  EXPECT_EQ(s.iterations, 1);
+  EXPECT_EQ(s.evaluations, 3 + 2);
+  const Eigen::Vector3d exact = A.lu().solve(b);
+  EXPECT_LT((s.x - exact).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+// No solution: r = (x1² + 1, x2 − 2). The solver must stop with converged = false, a finite
+// best iterate (x1 → 0, x2 = 2) and the first residual (≥ 1) flagged by size.
+TEST(NonlinearSolver, NoSolutionReturnsBestIterate) {
+  auto F = [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    r.resize(2);
+    r << x[0] * x[0] + 1.0, x[1] - 2.0;
+    return true;
+  };
+  Eigen::VectorXd x0(2);
+  x0 << 1.5, 0.0;
+  SolverOptions opt;
+  opt.max_iterations = 40;
+  const SolverResult s = solve_nonlinear(F, x0, opt);
+  EXPECT_FALSE(s.converged);
+  EXPECT_TRUE(s.x.allFinite());
+  EXPECT_TRUE(s.residuals.allFinite());
+  EXPECT_GE(s.residuals[0], 1.0);
+  EXPECT_LT(std::abs(s.residuals[1]), 1e-6);
+  EXPECT_LT(std::abs(s.x[0]), 0.2);
+  EXPECT_FALSE(s.message.empty());
+}
+
+// Non-finite evaluations are failed steps: r = √x − 1/2 is NaN for x < 0; from x = 4 the
+// first Newton step (to x = −4) lands there, and the solver must damp it and still reach 1/4.
+TEST(NonlinearSolver, NonFiniteEvaluationIsAFailedStep) {
+  auto F = [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    r.resize(1);
+    r[0] = std::sqrt(x[0]) - 0.5;  // NaN for x < 0; root x = 0.25
+    return true;
+  };
+  Eigen::VectorXd x0(1);
+  x0 << 4.0;
+  SolverOptions opt;
+  opt.max_scaled_step = 100.0;
+  const SolverResult s = solve_nonlinear(F, x0, opt);
+  ASSERT_TRUE(s.converged) << s.message;
+  EXPECT_NEAR(s.x[0], 0.25, 1e-9);
+}
+
+TEST(NonlinearSolver, BadInput) {
+  auto F = [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    r = x;
+    return true;
+  };
+  SolverOptions opt;
+  opt.unknown_scale = {1.0, 2.0};
+  EXPECT_THROW(solve_nonlinear(F, Eigen::VectorXd::Ones(3), opt), InputError);
+  auto nan = [](const Eigen::VectorXd&, Eigen::VectorXd& r) {
+    r.setConstant(1, NAN);
+    return true;
+  };
+  EXPECT_THROW(solve_nonlinear(nan, Eigen::VectorXd::Ones(1)), ConvergenceError);
+}
+
+}  // namespace
+}  // namespace rotordyn::trim
