@@ -447,6 +447,7 @@ CaseSpec read_case(io::CaseFile& file) {
   read_response(root.section("response"), c.response);
   read_output(root.section("output"), c.output);
   root.finish();
+  file.finish_all();  // sections present in the file that no reader opened
 
   // Physics-level validation (RotorModel checks the rest and names the field).
   if (c.flight.airspeed_m_s < 0.0) root.fail("flight", "a non-negative speed");
