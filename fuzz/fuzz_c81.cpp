@@ -1,5 +1,5 @@
-// libFuzzer entry for the C81 reader and the polar import: any bytes must either parse
 // fuzz-module: airfoil
+// libFuzzer entry for the C81 reader and the polar import: any bytes must either parse
 // (and then build a TableAirfoil, evaluate it and write/read it back) or throw InputError.
 #include <cstddef>
 #include <cstdint>
