@@ -16,10 +16,10 @@ struct Controls {
 
 /// Flight condition seen by the rotor (hub frame).
 struct OperatingPoint {
-  double airspeed_m_s = 0.0;        ///< free-stream speed V relative to the air
-  double alpha_shaft_rad = 0.0;     ///< shaft (disk) angle of attack, positive forward tilt
-  double phi_shaft_rad = 0.0;       ///< lateral shaft tilt (advancing side down positive)
-  double climb_speed_m_s = 0.0;     ///< vertical climb speed (axial flight); used when V = 0
+  double airspeed_m_s = 0.0;     ///< free-stream speed V relative to the air
+  double alpha_shaft_rad = 0.0;  ///< shaft (disk) angle of attack, positive forward tilt
+  double phi_shaft_rad = 0.0;    ///< lateral shaft tilt (advancing side down positive)
+  double climb_speed_m_s = 0.0;  ///< vertical climb speed (axial flight); used when V = 0
   double density_kg_m3 = 1.225;
   double speed_of_sound_m_s = 340.294;
 };
@@ -43,15 +43,15 @@ struct Harmonic {
 /// the inflow made consistent with the thrust) reports to the trim solvers. The rotor
 /// module may carry much more in its own solution type; trim needs only this.
 struct RotorEvaluation {
-  bool converged = false;      ///< periodic response and inflow iteration converged
-  HubLoads hub_mean;           ///< 1/rev-averaged hub loads, hub frame, all blades
-  double thrust_N = 0.0;       ///< = hub_mean.Fz_N
-  double CT = 0.0;             ///< T / (ρ A (ΩR)²)
-  double power_W = 0.0;        ///< shaft power absorbed (> 0 for a helicopter rotor)
-  double torque_Nm = 0.0;      ///< Q = −Mz
-  double mu = 0.0;             ///< advance ratio μ = V cos α / (ΩR)
-  double lambda = 0.0;         ///< mean inflow ratio λ (positive down), incl. μ tan α
-  double lambda_i = 0.0;       ///< mean induced inflow ratio
+  bool converged = false;  ///< periodic response and inflow iteration converged
+  HubLoads hub_mean;       ///< 1/rev-averaged hub loads, hub frame, all blades
+  double thrust_N = 0.0;   ///< = hub_mean.Fz_N
+  double CT = 0.0;         ///< T / (ρ A (ΩR)²)
+  double power_W = 0.0;    ///< shaft power absorbed (> 0 for a helicopter rotor)
+  double torque_Nm = 0.0;  ///< Q = −Mz
+  double mu = 0.0;         ///< advance ratio μ = V cos α / (ΩR)
+  double lambda = 0.0;     ///< mean inflow ratio λ (positive down), incl. μ tan α
+  double lambda_i = 0.0;   ///< mean induced inflow ratio
   double beta0_rad = 0.0, beta1c_rad = 0.0, beta1s_rad = 0.0;  ///< first-harmonic flap
 };
 

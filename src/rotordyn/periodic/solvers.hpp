@@ -1,0 +1,104 @@
+// Generic periodic solvers on the PeriodicSystem interface (docs/theory/periodic-response.md):
+// harmonic balance (Galerkin projection of the residual on harmonics 0..H by an M-point
+// trapezoidal rule, which is collocation when M = 2H + 1) solved by Newton's method, and
+// fixed-step RK4 time marching to a periodic steady state.
+#pragma once
+
+#include "rotordyn/periodic/periodic_system.hpp"
+
+namespace rotordyn::periodic {
+
+/// Settings of the harmonic-balance solver.
+struct HarmonicBalanceOptions {
+  int harmonics = 8;         ///< H ≥ 0 retained harmonics
+  int samples = 0;           ///< M azimuth samples; 0 → 4H + 4 (dealiased for cubic terms)
+  double tolerance = 1e-11;  ///< on the max-norm of the Newton step and of the residual
+  int max_iterations = 30;   ///< Newton iterations
+  double fd_step = 1e-7;     ///< relative forward-difference step for ∂f/∂x
+  /// Recompute the Jacobian only when the residual contracts by less than this factor per
+  /// iteration (modified Newton); 0 → a fresh Jacobian at every iteration (full Newton).
+  double jacobian_reuse_ratio = 0.0;
+};
+
+/// Harmonic balance: unknowns X (n × (2H+1) Fourier coefficients of x); residual
+/// R = P[ D X − f(E X, ψ_j) ] with E the synthesis at the M samples, D the ψ-derivative on the
+/// coefficients and P the projection on harmonics 0..H. Newton with the Jacobian
+/// D − P diag(∂f/∂x(ψ_j)) E. `initial` (n × (2H'+1), any H') seeds the iteration; missing
+/// harmonics start at zero. Never throws on non-convergence: returns converged = false and
+/// the last iterate.
+PeriodicSolution solve_harmonic_balance(const PeriodicSystem& system,
+                                        const HarmonicBalanceOptions& options,
+                                        const FourierSeries& initial);
+
+/// Factorised harmonic-balance Jacobian kept between calls (modified Newton across a sequence
+/// of nearby problems, e.g. trim iterations). Valid only for the same n, H and M.
+struct HarmonicBalanceCache {
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  int n = 0, harmonics = -1, samples = 0, parameters = 0;
+  bool valid = false;
+  int jacobian_evaluations = 0;  ///< counter, for diagnostics
+};
+
+/// As above, reusing (and refreshing when convergence is slow) the Jacobian in `cache`
+/// according to options.jacobian_reuse_ratio.
+PeriodicSolution solve_harmonic_balance(const PeriodicSystem& system,
+                                        const HarmonicBalanceOptions& options,
+                                        const FourierSeries& initial, HarmonicBalanceCache& cache);
+
+/// A periodic system with m unknown constant parameters p and m constraints on the period
+/// means of its outputs (docs/theory/periodic-response.md, "Constrained harmonic balance"):
+///   x' = f(x, ψ; p),  y = g(x, ψ; p),  c(p, ȳ) = 0,  ȳ = (1/2π) ∫ y dψ.
+/// Examples: rotor inflow consistent with the mean thrust (p = λ_i); trim (p = controls,
+/// constraints on mean hub loads). With m = 0 it is a plain periodic system with outputs.
+class ConstrainedPeriodicSystem {
+ public:
+  virtual ~ConstrainedPeriodicSystem() = default;
+  virtual int state_dimension() const = 0;
+  virtual int parameter_dimension() const = 0;
+  virtual int output_dimension() const = 0;
+  /// f and g together at one azimuth (they usually share intermediate work).
+  virtual void evaluate(double psi_rad, const Eigen::Ref<const Eigen::VectorXd>& x,
+                        const Eigen::VectorXd& p, Eigen::Ref<Eigen::VectorXd> xdot,
+                        Eigen::Ref<Eigen::VectorXd> y) const = 0;
+  /// c(p, ȳ) (size m).
+  virtual void constraints(const Eigen::VectorXd& p, const Eigen::VectorXd& ybar,
+                           Eigen::Ref<Eigen::VectorXd> c) const = 0;
+};
+
+/// Result of a constrained harmonic-balance solve.
+struct ConstrainedSolution {
+  PeriodicSolution periodic;     ///< states, derivatives, series (converged flag: all residuals)
+  Eigen::VectorXd parameters;    ///< p
+  Eigen::VectorXd output_means;  ///< ȳ (trapezoidal mean over the M samples)
+  Eigen::MatrixXd outputs;       ///< y at the samples (m_out × M)
+};
+
+/// Newton on [X; p] with residuals [D X − P f(E X; p); c(p, ȳ)]. The Jacobian is assembled from
+/// per-sample forward differences in x (n + 1 evaluations per sample) plus one full sweep per
+/// parameter, and reused while the residual contracts by the factor options.jacobian_reuse_ratio.
+ConstrainedSolution solve_constrained_harmonic_balance(const ConstrainedPeriodicSystem& system,
+                                                       const HarmonicBalanceOptions& options,
+                                                       const FourierSeries& initial,
+                                                       const Eigen::VectorXd& initial_parameters,
+                                                       HarmonicBalanceCache& cache);
+
+/// Settings of the time-marching solver.
+struct TimeMarchingOptions {
+  int steps_per_period = 360;  ///< RK4 steps per revolution (> 0)
+  int max_periods = 500;       ///< revolutions before giving up
+  int harmonics = 8;           ///< harmonics in the returned FourierSeries (≤ (steps−1)/2)
+  /// Periodicity criterion: ‖x(2π(k+1)) − x(2πk)‖∞ ≤ tolerance · max(1, ‖x(2πk)‖∞).
+  double tolerance = 1e-10;
+};
+
+/// RK4 time marching from x(0) = `initial_state`, one revolution at a time, until the
+/// periodicity criterion holds; the last revolution is returned (samples at the RK4 steps).
+PeriodicSolution march_to_periodic(const PeriodicSystem& system, const TimeMarchingOptions& options,
+                                   const Eigen::VectorXd& initial_state);
+
+/// One fixed-step RK4 transient from ψ0 over `steps` steps of size h; returns n × (steps+1)
+/// states (column 0 = initial state). For transients (e.g. a released blade).
+Eigen::MatrixXd integrate_rk4(const PeriodicSystem& system, const Eigen::VectorXd& initial_state,
+                              double psi0_rad, double step_rad, int steps);
+
+}  // namespace rotordyn::periodic

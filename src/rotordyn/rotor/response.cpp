@@ -1,0 +1,725 @@
+// Rigid-blade equations of motion as a periodic system, periodic response with the inflow made
+// consistent with the thrust, and loads by force summation (docs/theory/rigid-blade.md,
+// periodic-response.md, hub-loads.md).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "rotordyn/core/error.hpp"
+#include "rotordyn/inflow/inflow.hpp"
+#include "rotordyn/periodic/solvers.hpp"
+#include "rotordyn/rotor/blade_element.hpp"
+#include "rotordyn/rotor/rotor.hpp"
+#include "rotordyn/rotor/workspace_impl.hpp"
+
+namespace rotordyn::rotor {
+
+namespace {
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+using detail::AeroContext;
+using detail::AzimuthAero;
+using detail::BladeMotion;
+
+BladeMotion motion_from_state(int n, const double* x, const double* xdd) {
+  BladeMotion m;
+  m.beta = x[0];
+  m.dbeta = x[n];
+  if (xdd) m.ddbeta = xdd[0];
+  if (n == 3) {
+    m.zeta = x[1];
+    m.phi = x[2];
+    m.dzeta = x[4];
+    m.dphi = x[5];
+    if (xdd) {
+      m.ddzeta = xdd[1];
+      m.ddphi = xdd[2];
+    }
+  }
+  return m;
+}
+
+// Rigid-blade equations (docs/theory/rigid-blade.md, eqs. R1–R3; seed 004 Eqs 1–3 with the
+// explicit forms of the seed 004 notes §1.2 [RECON], checked against Johnson, Helicopter
+// Theory §12.1), time ψ, divided by Ω²:
+//   I β'' + (I + eS) β − 2I β ζ' + K_β/Ω² (β − β_p) + C_β/Ω β' + S z_H'' = M_β/Ω²
+//   I ζ'' + eS ζ + 2I β β' + K_ζ/Ω² ζ + C_ζ/Ω ζ' = M_ζ/Ω²
+//   I_f (θ'' + θ) + K_φ/Ω² φ + C_φ/Ω φ' = M_φ/Ω²,  θ = θ_c − tan δ3 (β − β_p) + φ
+// Returns q'' (size n).
+void accelerations(const RotorModel& model, const AeroContext& ctx, double psi,
+                   const BladeMotion& m, const AzimuthAero& a, double* qdd) {
+  const RotorSpec& sp = model.spec();
+  const auto& h = model.hinge_inertia();
+  const double Om = sp.rotor_speed_rad_s, Om2 = Om * Om, e = sp.hinge_offset_m;
+  const double I = h.flap_inertia_kg_m2, S = h.first_moment_kg_m;
+  double dz = 0.0, ddz = 0.0;
+  detail::hub_motion(ctx.hub, psi, dz, ddz);
+  const bool flt = model.num_dofs() == 3;
+  double rb = a.flap_Nm / Om2 - (I + e * S) * m.beta -
+              model.flap_spring_Nm_rad() / Om2 * (m.beta - sp.precone_rad) -
+              sp.flap_damper_Nms_rad / Om * m.dbeta - S * ddz;
+  if (flt) rb += 2.0 * I * m.beta * m.dzeta;
+  qdd[0] = rb / I;
+  if (!flt) return;
+  const double rz = a.lag_Nm / Om2 - e * S * m.zeta - 2.0 * I * m.beta * m.dbeta -
+                    model.lag_spring_Nm_rad() / Om2 * m.zeta - sp.lag_damper_Nms_rad / Om * m.dzeta;
+  qdd[1] = rz / I;
+  const double If = model.pitch_inertia_kg_m2(), k3 = std::tan(sp.delta3_rad);
+  const double theta = detail::root_pitch(model, ctx.controls, psi, m);
+  // θ_c'' = −(θ1c cos ψ + θ1s sin ψ); θ'' = θ_c'' − k3 β'' + φ''.
+  const double thc2 =
+      -(ctx.controls.theta1c_rad * std::cos(psi) + ctx.controls.theta1s_rad * std::sin(psi));
+  const double rp = a.pitch_Nm / Om2 - If * (theta + thc2 - k3 * qdd[0]) -
+                    model.pitch_spring_Nm_rad() / Om2 * m.phi -
+                    sp.pitch_damper_Nms_rad / Om * m.dphi;
+  qdd[2] = rp / If;
+}
+
+std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// Loads blade 1 exerts on the hub, rotating frame, at the rotor centre (docs/theory/
+// hub-loads.md): shear F = F_aero − ∫ m a dr = F_aero − M_b a_h − S ŝ̈; hinge moment from the
+// springs and dampers about the hinge axes, the integrated moment about the other axes;
+// transferred to the centre with e r̂ × F.
+BladeRootLoads root_loads(const RotorModel& model, const AeroContext& ctx, double psi,
+                          const BladeMotion& m, const AzimuthAero& a) {
+  const RotorSpec& sp = model.spec();
+  const auto& h = model.hinge_inertia();
+  const double Om = sp.rotor_speed_rad_s, Om2 = Om * Om, e = sp.hinge_offset_m;
+  const detail::BladeFrame f = detail::blade_frame(m, sp.aero.small_angles);
+  double dz = 0.0, ddz = 0.0;
+  detail::hub_motion(ctx.hub, psi, dz, ddz);
+  const std::array<double, 3> ah{-Om2 * e, 0.0, Om2 * ddz};  // hinge acceleration
+  std::array<double, 3> F, Mraw;
+  for (int k = 0; k < 3; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    const double faero = a.fn_N * f.n[kk] - a.fx_N * f.c[kk] + a.fr_N * f.s[kk];
+    F[kk] = faero - h.mass_kg * ah[kk] - h.first_moment_kg_m * Om2 * f.dds[kk];
+  }
+  const auto sxa = cross(f.s, ah), sxs = cross(f.s, f.dds);
+  for (int k = 0; k < 3; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    Mraw[kk] = -a.flap_Nm * f.c[kk] - a.lag_Nm * f.n[kk] + a.pitch_Nm * f.s[kk] -
+               h.first_moment_kg_m * sxa[kk] - h.flap_inertia_kg_m2 * Om2 * sxs[kk];
+  }
+  // Components of the moment on the triad (ŝ, ĉ, n̂): orthonormal for exact kinematics; the
+  // first-order triad of the small-angle option is not, so solve B m = M_raw (B = [ŝ ĉ n̂]).
+  Eigen::Matrix3d Bm;
+  Bm << f.s[0], f.c[0], f.n[0], f.s[1], f.c[1], f.n[1], f.s[2], f.c[2], f.n[2];
+  const Eigen::Vector3d comp = Bm.partialPivLu().solve(Eigen::Vector3d(Mraw[0], Mraw[1], Mraw[2]));
+  double Ms = comp(0), Mn = comp(2);
+  const double Mc = -(model.flap_spring_Nm_rad() * (m.beta - sp.precone_rad) +
+                      sp.flap_damper_Nms_rad * Om * m.dbeta);
+  if (model.num_dofs() == 3) {
+    Mn = -(model.lag_spring_Nm_rad() * m.zeta + sp.lag_damper_Nms_rad * Om * m.dzeta);
+    Ms = model.pitch_spring_Nm_rad() * m.phi + sp.pitch_damper_Nms_rad * Om * m.dphi;
+  } else if (model.pitch_inertia_kg_m2() > 0.0) {
+    // Pitch link carries the aerodynamic moment less the feathering inertia I_f Ω² (θ'' + θ).
+    const double k3 = std::tan(sp.delta3_rad);
+    const double theta = detail::root_pitch(model, ctx.controls, psi, m);
+    const double thc2 =
+        -(ctx.controls.theta1c_rad * std::cos(psi) + ctx.controls.theta1s_rad * std::sin(psi));
+    Ms -= model.pitch_inertia_kg_m2() * Om2 * (theta + thc2 - k3 * m.ddbeta);
+  }
+  BladeRootLoads r;
+  std::array<double, 3> M;
+  for (int k = 0; k < 3; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    M[kk] = Ms * f.s[kk] + Mc * f.c[kk] + Mn * f.n[kk];
+  }
+  // e r̂ × F = e (0, −F_z, F_t)
+  r.Fx_N = F[0];
+  r.Fy_N = F[1];
+  r.Fz_N = F[2];
+  r.Mx_Nm = M[0];
+  r.My_Nm = M[1] - e * F[2];
+  r.Mz_Nm = M[2] + e * F[1];
+  return r;
+}
+
+// Rotating (blade at azimuth ψ) → hub frame.
+HubLoads to_hub(const BladeRootLoads& b, double psi) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  HubLoads h;
+  h.Fx_N = b.Fx_N * c - b.Fy_N * s;
+  h.Fy_N = b.Fx_N * s + b.Fy_N * c;
+  h.Fz_N = b.Fz_N;
+  h.Mx_Nm = b.Mx_Nm * c - b.My_Nm * s;
+  h.My_Nm = b.Mx_Nm * s + b.My_Nm * c;
+  h.Mz_Nm = b.Mz_Nm;
+  return h;
+}
+
+std::array<double, 6> arr(const BladeRootLoads& b) {
+  return {b.Fx_N, b.Fy_N, b.Fz_N, b.Mx_Nm, b.My_Nm, b.Mz_Nm};
+}
+BladeRootLoads from_arr(const std::array<double, 6>& a) {
+  return {a[0], a[1], a[2], a[3], a[4], a[5]};
+}
+
+std::vector<Harmonic> harmonics_of(const std::vector<double>& v, int H) {
+  const int M = static_cast<int>(v.size());
+  std::vector<Harmonic> out(static_cast<std::size_t>(H + 1));
+  for (int n = 0; n <= H; ++n) {
+    double c = 0.0, s = 0.0;
+    for (int j = 0; j < M; ++j) {
+      const double psi = kTwoPi * j / M;
+      c += v[static_cast<std::size_t>(j)] * std::cos(n * psi);
+      s += v[static_cast<std::size_t>(j)] * std::sin(n * psi);
+    }
+    out[static_cast<std::size_t>(n)] =
+        n == 0 ? Harmonic{0, c / M, 0.0} : Harmonic{n, 2.0 * c / M, 2.0 * s / M};
+  }
+  return out;
+}
+
+struct Flow {
+  double mu, lambda_c;
+};
+Flow flow_of(const RotorModel& model, const OperatingPoint& op) {
+  if (!std::isfinite(op.airspeed_m_s) || op.airspeed_m_s < 0.0)
+    throw InputError({{}, 0, 0, "flight.speed"}, "a non-negative, finite airspeed");
+  if (!std::isfinite(op.alpha_shaft_rad) || std::abs(op.alpha_shaft_rad) >= 0.5 * std::numbers::pi)
+    throw InputError({{}, 0, 0, "flight.alpha_shaft"}, "a shaft angle |α| < 90°");
+  if (!(op.density_kg_m3 > 0.0) || !(op.speed_of_sound_m_s > 0.0))
+    throw InputError({{}, 0, 0, "flight.atmosphere"}, "positive density and speed of sound");
+  if (!std::isfinite(op.climb_speed_m_s))
+    throw InputError({{}, 0, 0, "flight.climb_speed"}, "a finite climb speed");
+  const double VR = model.tip_speed_m_s();
+  Flow f;
+  f.mu = op.airspeed_m_s * std::cos(op.alpha_shaft_rad) / VR;
+  f.lambda_c = op.airspeed_m_s > 0.0 ? op.airspeed_m_s * std::sin(op.alpha_shaft_rad) / VR
+                                     : op.climb_speed_m_s / VR;
+  return f;
+}
+
+// Effective linear twist for the closed-form seed.
+double seed_twist(const RotorSpec& sp) {
+  if (sp.twist_table.empty()) return sp.linear_twist_rad;
+  return sp.twist_table(1.0) - sp.twist_table(0.0);
+}
+
+periodic::FourierSeries closed_form_seed(const RotorModel& model, const OperatingPoint& op,
+                                         const Controls& c, double mu, double lambda, int H) {
+  const int n = model.num_dofs();
+  periodic::FourierSeries s;
+  s.coefficients = Eigen::MatrixXd::Zero(2 * n, 2 * std::max(H, 1) + 1);
+  const double gamma = model.lock_number(op.density_kg_m3);
+  const auto b =
+      first_harmonic_flapping(gamma, model.flap_frequency_per_rev(), mu, lambda, c.theta0_rad,
+                              seed_twist(model.spec()), c.theta1c_rad, c.theta1s_rad);
+  if (!std::isfinite(b[0] + b[1] + b[2])) return s;
+  s.coefficients(0, 0) = b[0];
+  s.coefficients(0, 1) = b[1];
+  s.coefficients(0, 2) = b[2];
+  s.coefficients(n, 1) = b[2];  // β' = β1s cos ψ − β1c sin ψ
+  s.coefficients(n, 2) = -b[1];
+  if (H == 0) s.coefficients.conservativeResize(Eigen::NoChange, 1);
+  return s;
+}
+
+// Blade 1 with the inflow as an unknown parameter (docs/theory/periodic-response.md): states
+// [q; q'], parameter p = λ_i (none for prescribed inflow), outputs y = blade 1's loads on the
+// hub in the hub frame (6) and its out-of-plane aerodynamic force Σ F_z dr; constraint
+// λ_i − λ_momentum(C_T(ȳ)) = 0 (uniform momentum, seed 004 Eqs 13–14; Drees uses the same mean).
+class CoupledBlade final : public periodic::ConstrainedPeriodicSystem {
+ public:
+  CoupledBlade(const RotorModel& model, const AeroContext& base, double rhoA_VR2)
+      : model_(model), base_(base), rhoA_VR2_(rhoA_VR2) {
+    mo_.kappa = model.spec().induced_power_factor;
+  }
+  int state_dimension() const override { return model_.state_dimension(); }
+  int parameter_dimension() const override {
+    return model_.spec().inflow_model == InflowModel::kPrescribed ? 0 : 1;
+  }
+  int output_dimension() const override { return 7; }
+  AeroContext context(const Eigen::VectorXd& p) const {
+    AeroContext c = base_;
+    if (p.size() > 0) c.lambda_i0 = p(0);
+    if (model_.spec().inflow_model == InflowModel::kDrees) {
+      const inflow::LinearInflow li = inflow::drees(c.mu, c.lambda_c + c.lambda_i0, c.lambda_i0);
+      c.kx = li.kx;
+      c.ky = li.ky;
+    }
+    return c;
+  }
+  void evaluate(double psi, const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::VectorXd& p,
+                Eigen::Ref<Eigen::VectorXd> xdot, Eigen::Ref<Eigen::VectorXd> y) const override {
+    const int n = model_.num_dofs();
+    const AeroContext ctx = context(p);
+    BladeMotion m = motion_from_state(n, x.data(), nullptr);
+    const AzimuthAero a = detail::azimuth_aero(model_, ctx, psi, m);
+    double qdd[3] = {0.0, 0.0, 0.0};
+    accelerations(model_, ctx, psi, m, a, qdd);
+    for (int k = 0; k < n; ++k) {
+      xdot(k) = x(n + k);
+      xdot(n + k) = qdd[k];
+    }
+    m.ddbeta = qdd[0];
+    if (n == 3) {
+      m.ddzeta = qdd[1];
+      m.ddphi = qdd[2];
+    }
+    const HubLoads h = to_hub(root_loads(model_, ctx, psi, m, a), psi);
+    y(0) = h.Fx_N;
+    y(1) = h.Fy_N;
+    y(2) = h.Fz_N;
+    y(3) = h.Mx_Nm;
+    y(4) = h.My_Nm;
+    y(5) = h.Mz_Nm;
+    y(6) = a.fn_N;
+  }
+  void constraints(const Eigen::VectorXd& p, const Eigen::VectorXd& ybar,
+                   Eigen::Ref<Eigen::VectorXd> c) const override {
+    if (p.size() == 0) return;
+    const double CT = model_.num_blades() * ybar(2) / rhoA_VR2_;
+    c(0) = p(0) - inflow::uniform_momentum(CT, base_.mu, base_.lambda_c, mo_).lambda_i;
+  }
+
+ private:
+  const RotorModel& model_;
+  AeroContext base_;
+  double rhoA_VR2_;
+  inflow::MomentumOptions mo_;
+};
+
+struct Solved {
+  periodic::PeriodicSolution sol;
+  std::vector<BladeMotion> motion;  // at the Nψ azimuths
+  std::vector<AzimuthAero> aero;
+  std::vector<BladeRootLoads> root;
+  HubLoads hub_mean;         // analysis frame
+  double lift_mean_N = 0.0;  // mean Σ F_z dr of blade 1
+};
+
+}  // namespace
+
+// ---- BladeSystem -------------------------------------------------------------------------
+
+BladeSystem::BladeSystem(const RotorModel& model, const OperatingPoint& op,
+                         const Controls& controls, double lambda_i, const HubMotion& hub_motion)
+    : model_(&model), op_(op), controls_(controls), lambda_i_(lambda_i), hub_motion_(hub_motion) {
+  const Flow f = flow_of(model, op);
+  mu_ = f.mu;
+  lambda_c_ = f.lambda_c;
+  if (model.spec().inflow_model == InflowModel::kDrees) {
+    const inflow::LinearInflow li = inflow::drees(mu_, lambda_c_ + lambda_i_, lambda_i_);
+    kx_ = li.kx;
+    ky_ = li.ky;
+  }
+}
+
+int BladeSystem::state_dimension() const {
+  return model_->state_dimension();
+}
+
+struct BladeSystemAccess {
+  static AeroContext context(const BladeSystem& b) {
+    AeroContext c;
+    c.mu = b.mu_;
+    c.lambda_c = b.lambda_c_;
+    c.lambda_i0 = b.lambda_i_;
+    c.kx = b.kx_;
+    c.ky = b.ky_;
+    c.density = b.op_.density_kg_m3;
+    c.sound_speed = b.op_.speed_of_sound_m_s;
+    c.controls = b.controls_;
+    c.hub = &b.hub_motion_;
+    return c;
+  }
+};
+
+void BladeSystem::derivative(double psi, const Eigen::Ref<const Eigen::VectorXd>& x,
+                             Eigen::Ref<Eigen::VectorXd> xdot) const {
+  const int n = model_->num_dofs();
+  const AeroContext ctx = BladeSystemAccess::context(*this);
+  const BladeMotion m = motion_from_state(n, x.data(), nullptr);
+  const AzimuthAero a = detail::azimuth_aero(*model_, ctx, psi, m);
+  double qdd[3] = {0.0, 0.0, 0.0};
+  accelerations(*model_, ctx, psi, m, a, qdd);
+  for (int k = 0; k < n; ++k) {
+    xdot(k) = x(n + k);
+    xdot(n + k) = qdd[k];
+  }
+}
+
+// ---- closed form -------------------------------------------------------------------------
+
+std::array<double, 3> first_harmonic_flapping(double g, double nu, double mu, double lam, double t0,
+                                              double tw, double t1c, double t1s) {
+  // Linear system A [β0 β1c β1s]ᵀ = b (rotor.hpp; Johnson, Helicopter Theory §5.4).
+  const double m2 = mu * mu, n2 = nu * nu;
+  Eigen::Matrix3d A;
+  Eigen::Vector3d b;
+  A << n2, 0.0, 0.0,                                       //
+      g * mu / 6.0, n2 - 1.0, g / 8.0 * (1.0 + m2 / 2.0),  //
+      0.0, -g / 8.0 * (1.0 - m2 / 2.0), n2 - 1.0;
+  b << g * (t0 * (1.0 + m2) / 8.0 + tw * (1.0 / 160.0 - m2 / 96.0) + mu * t1s / 6.0 - lam / 6.0),
+      g / 8.0 * (1.0 + m2 / 2.0) * t1c,
+      g / 8.0 * (1.0 + 1.5 * m2) * t1s + g * mu / 3.0 * t0 - g * mu / 4.0 * lam;
+  const Eigen::Vector3d x = A.fullPivLu().solve(b);
+  return {x(0), x(1), x(2)};
+}
+
+// ---- response ----------------------------------------------------------------------------
+
+namespace {
+
+// Per-sample motion, airloads and root loads of a periodic solution at the Nψ azimuths.
+void fill_details(const RotorModel& model, const AeroContext& ctx, Solved& out) {
+  const int M = model.azimuth_steps();
+  const int n = model.num_dofs();
+  out.motion.resize(static_cast<std::size_t>(M));
+  out.aero.resize(static_cast<std::size_t>(M));
+  out.root.resize(static_cast<std::size_t>(M));
+  HubLoads mean;
+  for (int j = 0; j < M; ++j) {
+    const double psi = kTwoPi * j / M;
+    const auto jj = static_cast<std::size_t>(j);
+    out.motion[jj] =
+        motion_from_state(n, out.sol.states.col(j).data(), out.sol.derivatives.col(j).data() + n);
+    out.aero[jj] = detail::azimuth_aero(model, ctx, psi, out.motion[jj]);
+    out.root[jj] = root_loads(model, ctx, psi, out.motion[jj], out.aero[jj]);
+    const HubLoads h = to_hub(out.root[jj], psi);
+    mean.Fx_N += h.Fx_N;
+    mean.Fy_N += h.Fy_N;
+    mean.Fz_N += h.Fz_N;
+    mean.Mx_Nm += h.Mx_Nm;
+    mean.My_Nm += h.My_Nm;
+    mean.Mz_Nm += h.Mz_Nm;
+  }
+  const double f = static_cast<double>(model.num_blades()) / M;
+  out.hub_mean = {mean.Fx_N * f,  mean.Fy_N * f,  mean.Fz_N * f,
+                  mean.Mx_Nm * f, mean.My_Nm * f, mean.Mz_Nm * f};
+  double lift = 0.0;
+  for (const auto& a : out.aero) lift += a.fn_N;
+  out.lift_mean_N = lift / M;
+}
+
+// Time marching at fixed λ_i; the result is kept at the Nψ azimuths.
+Solved march_at(const RotorModel& model, const OperatingPoint& op, const Controls& c,
+                double lambda_i, const ResponseOptions& opt, const periodic::FourierSeries& seed) {
+  const BladeSystem sys(model, op, c, lambda_i, opt.hub_motion);
+  const int M = model.azimuth_steps();
+  const int n = model.num_dofs();
+  Solved out;
+  periodic::TimeMarchingOptions to;
+  to.steps_per_period = opt.steps_per_rev > 0 ? opt.steps_per_rev : 10 * M;
+  if (to.steps_per_period % M != 0)
+    throw InputError({{}, 0, 0, "analysis.steps_per_rev"},
+                     "RK4 steps per revolution that are a multiple of the azimuth steps (" +
+                         std::to_string(M) + ")");
+  to.max_periods = opt.max_revolutions;
+  to.tolerance = opt.tolerance;
+  to.harmonics = opt.harmonics > 0 ? opt.harmonics : (M - 1) / 2;
+  const periodic::PeriodicSolution full = periodic::march_to_periodic(sys, to, seed.value(0.0));
+  const int stride = to.steps_per_period / M;
+  periodic::PeriodicSolution sm = full;
+  sm.states.resize(2 * n, M);
+  sm.derivatives.resize(2 * n, M);
+  sm.psi_rad.resize(static_cast<std::size_t>(M));
+  for (int j = 0; j < M; ++j) {
+    sm.states.col(j) = full.states.col(j * stride);
+    sm.derivatives.col(j) = full.derivatives.col(j * stride);
+    sm.psi_rad[static_cast<std::size_t>(j)] = kTwoPi * j / M;
+  }
+  out.sol = std::move(sm);
+  fill_details(model, BladeSystemAccess::context(sys), out);
+  return out;
+}
+
+HubLoads mirror(const HubLoads& h, bool cw) {
+  if (!cw) return h;
+  return {h.Fx_N, -h.Fy_N, h.Fz_N, -h.Mx_Nm, h.My_Nm, -h.Mz_Nm};
+}
+
+RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Controls& c,
+                    const ResponseOptions& opt, Workspace& ws, bool full) {
+  Workspace::Impl& w = ws.impl();
+  if (w.model != &model) throw InputError({}, "a Workspace constructed for the same RotorModel");
+  for (double v : {c.theta0_rad, c.theta1c_rad, c.theta1s_rad})
+    if (!std::isfinite(v) || std::abs(v) > 1.0)
+      throw InputError({{}, 0, 0, "controls"}, "finite blade pitch controls below 1 rad");
+  const RotorSpec& sp = model.spec();
+  const Flow fl = flow_of(model, op);
+  const double rhoA_VR2 =
+      op.density_kg_m3 * model.disk_area_m2() * model.tip_speed_m_s() * model.tip_speed_m_s();
+  const int M = model.azimuth_steps();
+  const int H = opt.harmonics > 0 ? opt.harmonics : (M - 1) / 2;
+  if (opt.method == ResponseMethod::kHarmonicBalance && 2 * H + 1 > M)
+    throw InputError(
+        {{}, 0, 0, "analysis.harmonics"},
+        "at most (azimuth steps − 1)/2 = " + std::to_string((M - 1) / 2) + " harmonics");
+  inflow::MomentumOptions mo;
+  mo.kappa = sp.induced_power_factor;
+
+  // Inflow start: prescribed, warm start, or momentum with the closed-form C_T estimate.
+  double lam_i = sp.prescribed_lambda_i;
+  if (sp.inflow_model != InflowModel::kPrescribed) {
+    if (opt.warm_start && w.warm_valid) {
+      lam_i = w.warm_lambda_i;
+    } else {
+      const double sa = model.solidity() * sp.airfoils.lift_slope_per_rad(0.75, 0.0);
+      lam_i = 0.05;
+      for (int k = 0; k < 20; ++k) {
+        const double ct = sa * (c.theta0_rad / 6.0 * (1.0 + 1.5 * fl.mu * fl.mu) +
+                                fl.mu * c.theta1s_rad / 4.0 - (fl.lambda_c + lam_i) / 4.0);
+        lam_i = inflow::uniform_momentum(std::max(ct, 1e-6), fl.mu, fl.lambda_c, mo).lambda_i;
+      }
+    }
+  }
+  periodic::FourierSeries seed =
+      (opt.warm_start && w.warm_valid && w.warm_series.rows() == model.state_dimension())
+          ? w.warm_series
+          : closed_form_seed(model, op, c, fl.mu, fl.lambda_c + lam_i, H);
+
+  Solved s;
+  bool inflow_ok = sp.inflow_model == InflowModel::kPrescribed;
+  int inflow_it = 0, newton = 0;
+  AeroContext base;
+  base.mu = fl.mu;
+  base.lambda_c = fl.lambda_c;
+  base.lambda_i0 = lam_i;
+  base.density = op.density_kg_m3;
+  base.sound_speed = op.speed_of_sound_m_s;
+  base.controls = c;
+  base.hub = &opt.hub_motion;
+  if (opt.method == ResponseMethod::kHarmonicBalance) {
+    // Inflow and blade motion in one Newton iteration (constrained harmonic balance).
+    const CoupledBlade sys(model, base, rhoA_VR2);
+    periodic::HarmonicBalanceOptions ho;
+    ho.harmonics = H;
+    ho.samples = M;
+    ho.tolerance = opt.tolerance;
+    ho.max_iterations = opt.max_iterations;
+    ho.jacobian_reuse_ratio = 0.25;
+    Eigen::VectorXd p0(sys.parameter_dimension());
+    if (p0.size() > 0) p0(0) = lam_i;
+    const periodic::ConstrainedSolution cs =
+        periodic::solve_constrained_harmonic_balance(sys, ho, seed, p0, w.hb_cache);
+    s.sol = cs.periodic;
+    newton = s.sol.iterations;
+    if (p0.size() > 0) {
+      lam_i = cs.parameters(0);
+      inflow_it = s.sol.iterations;
+      inflow_ok = s.sol.converged;
+    }
+    const double N = model.num_blades();
+    const Eigen::VectorXd& yb = cs.output_means;
+    s.hub_mean = {N * yb(0), N * yb(1), N * yb(2), N * yb(3), N * yb(4), N * yb(5)};
+    s.lift_mean_N = yb(6);
+    if (full) {
+      base.lambda_i0 = lam_i;
+      const AeroContext ctx = sys.context(p0.size() > 0 ? cs.parameters : Eigen::VectorXd());
+      fill_details(model, ctx, s);
+    }
+  } else {
+    double lam_prev = 0.0, g_prev = 0.0;
+    bool have_prev = false;
+    for (;;) {
+      s = march_at(model, op, c, lam_i, opt, seed);
+      seed = s.sol.series;
+      if (sp.inflow_model == InflowModel::kPrescribed) break;
+      ++inflow_it;
+      const double CT = s.hub_mean.Fz_N / rhoA_VR2;
+      const inflow::MomentumInflow mi = inflow::uniform_momentum(CT, fl.mu, fl.lambda_c, mo);
+      const double g = mi.lambda_i - lam_i;
+      if (std::abs(g) <= opt.inflow_tolerance && s.sol.converged) {
+        inflow_ok = mi.converged;
+        break;
+      }
+      if (inflow_it >= opt.max_inflow_iterations || !std::isfinite(g)) break;
+      double next = mi.lambda_i;
+      if (have_prev && g != g_prev) {
+        next = lam_i - g * (lam_i - lam_prev) / (g - g_prev);  // secant
+        if (!std::isfinite(next)) next = mi.lambda_i;
+      }
+      lam_prev = lam_i;
+      g_prev = g;
+      have_prev = true;
+      lam_i = next;
+    }
+  }
+
+  if (sp.inflow_model != InflowModel::kPrescribed) {
+    // Momentum theory has no solution in the vortex-ring state (seed 003 §1.3): refuse rather
+    // than return a number that looks converged.
+    const double CT = s.hub_mean.Fz_N / rhoA_VR2;
+    if (std::isfinite(CT) && CT > 0.0 &&
+        inflow::classify_regime(CT, fl.mu, fl.lambda_c) == inflow::Regime::kVortexRingState)
+      throw InputError({{}, 0, 0, "rotor.inflow_model"},
+                       "a flight condition where momentum inflow is valid: this descent "
+                       "(λ_c/λ_h = " +
+                           std::to_string(fl.lambda_c / inflow::hover_inflow(CT)) +
+                           ", μ/λ_h = " + std::to_string(fl.mu / inflow::hover_inflow(CT)) +
+                           ") is in the vortex-ring state; use a prescribed inflow");
+  }
+  RotorResponse r;
+  r.converged = s.sol.converged && inflow_ok;
+  r.newton_iterations = opt.method == ResponseMethod::kHarmonicBalance ? newton : 0;
+  r.revolutions = opt.method == ResponseMethod::kTimeIntegration ? s.sol.iterations : 0;
+  r.inflow_iterations = inflow_it;
+  r.residual_norm = s.sol.residual_norm;
+  r.mirrored = sp.rotation == RotationDirection::kClockwise;
+  r.mu = fl.mu;
+  r.lambda_i = lam_i;
+  r.lambda = fl.lambda_c + lam_i;
+  if (sp.inflow_model == InflowModel::kDrees) {
+    const inflow::LinearInflow li = inflow::drees(fl.mu, r.lambda, lam_i);
+    r.drees_kx = li.kx;
+    r.drees_ky = li.ky;
+  }
+  if (r.converged) {
+    w.warm_valid = true;
+    w.warm_series = s.sol.series;
+    w.warm_lambda_i = lam_i;
+  } else {
+    w.warm_valid = false;
+  }
+  const periodic::FourierSeries& ser = s.sol.series;
+  r.beta0_rad = ser.coefficients(0, 0);
+  if (ser.harmonics() >= 1) {
+    r.beta1c_rad = ser.coefficients(0, 1);
+    r.beta1s_rad = ser.coefficients(0, 2);
+  }
+  r.hub_mean = mirror(s.hub_mean, r.mirrored);
+  r.thrust_N = s.hub_mean.Fz_N;
+  r.CT = r.thrust_N / rhoA_VR2;
+  r.torque_Nm = -s.hub_mean.Mz_Nm;
+  r.power_W = sp.rotor_speed_rad_s * r.torque_Nm;
+  r.h_force_N = r.hub_mean.Fx_N;
+  r.side_force_N = r.hub_mean.Fy_N;
+  r.pitch_moment_Nm = r.hub_mean.My_Nm;
+  r.roll_moment_Nm = -r.hub_mean.Mx_Nm;
+  r.blade_element_CT = model.num_blades() * s.lift_mean_N / rhoA_VR2;
+  if (!full) return r;
+
+  // ---- full results: motion, root loads, hub histories and harmonics, airload map
+  const int n = model.num_dofs();
+  const int Hl = M / 2 - 1 + (M % 2);  // harmonics resolvable from M samples
+  static const char* names[3] = {"beta", "zeta", "phi"};
+  r.psi_rad.resize(static_cast<std::size_t>(M));
+  for (int j = 0; j < M; ++j) r.psi_rad[static_cast<std::size_t>(j)] = kTwoPi * j / M;
+  r.dof_rad.assign(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(M)));
+  r.dof_rate = r.dof_rad;
+  r.dof_harmonics.resize(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    r.dof_names.emplace_back(names[k]);
+    for (int j = 0; j < M; ++j) {
+      r.dof_rad[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] = s.sol.states(k, j);
+      r.dof_rate[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] = s.sol.states(n + k, j);
+    }
+    for (int h = 0; h <= ser.harmonics(); ++h)
+      r.dof_harmonics[static_cast<std::size_t>(k)].push_back(
+          h == 0 ? Harmonic{0, ser.coefficients(k, 0), 0.0}
+                 : Harmonic{h, ser.coefficients(k, 2 * h - 1), ser.coefficients(k, 2 * h)});
+  }
+  r.blade_root = s.root;
+  std::array<std::vector<double>, 6> comp;
+  for (auto& v : comp) v.resize(static_cast<std::size_t>(M));
+  for (int j = 0; j < M; ++j) {
+    const auto a6 = arr(s.root[static_cast<std::size_t>(j)]);
+    for (int k = 0; k < 6; ++k)
+      comp[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] =
+          a6[static_cast<std::size_t>(k)];
+  }
+  for (int k = 0; k < 6; ++k)
+    r.blade_root_harmonics[static_cast<std::size_t>(k)] =
+        harmonics_of(comp[static_cast<std::size_t>(k)], Hl);
+
+  // Hub history: blade k at ψ + 2π(k−1)/N carries blade 1's loads at that azimuth
+  // (identical blades); between samples blade 1's loads are interpolated by their Fourier series.
+  const int N = model.num_blades();
+  auto root_at = [&](double psi) {
+    if (M % N == 0) {
+      const int j = static_cast<int>(std::lround(psi / kTwoPi * M)) % M;
+      return s.root[static_cast<std::size_t>((j + M) % M)];
+    }
+    std::array<double, 6> v{};
+    for (int k = 0; k < 6; ++k) {
+      double x = 0.0;
+      for (const Harmonic& h : r.blade_root_harmonics[static_cast<std::size_t>(k)])
+        x += h.n == 0 ? h.cos : h.cos * std::cos(h.n * psi) + h.sin * std::sin(h.n * psi);
+      v[static_cast<std::size_t>(k)] = x;
+    }
+    return from_arr(v);
+  };
+  r.hub_history.resize(static_cast<std::size_t>(M));
+  std::array<std::vector<double>, 6> hub;
+  for (auto& v : hub) v.resize(static_cast<std::size_t>(M));
+  for (int j = 0; j < M; ++j) {
+    HubLoads sum;
+    for (int k = 0; k < N; ++k) {
+      const double psik = kTwoPi * j / M + kTwoPi * k / N;
+      const HubLoads h = to_hub(root_at(std::fmod(psik, kTwoPi)), psik);
+      sum.Fx_N += h.Fx_N;
+      sum.Fy_N += h.Fy_N;
+      sum.Fz_N += h.Fz_N;
+      sum.Mx_Nm += h.Mx_Nm;
+      sum.My_Nm += h.My_Nm;
+      sum.Mz_Nm += h.Mz_Nm;
+    }
+    sum = mirror(sum, r.mirrored);
+    r.hub_history[static_cast<std::size_t>(j)] = sum;
+    const auto a6 = sum.as_array();
+    for (int k = 0; k < 6; ++k)
+      hub[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] =
+          a6[static_cast<std::size_t>(k)];
+  }
+  for (int k = 0; k < 6; ++k)
+    r.hub_harmonics[static_cast<std::size_t>(k)] =
+        harmonics_of(hub[static_cast<std::size_t>(k)], Hl);
+
+  // Airload map.
+  AirloadMap& map = r.airloads;
+  const int Nr = model.radial_stations();
+  map.radial = Nr;
+  map.azimuthal = M;
+  map.r_over_R = model.station_r_over_R();
+  map.psi_rad = r.psi_rad;
+  const std::size_t sz = static_cast<std::size_t>(Nr * M);
+  for (auto* v : {&map.alpha_rad, &map.mach, &map.cl, &map.cd, &map.cm, &map.ut, &map.up, &map.ur,
+                  &map.fz_N_m, &map.fx_N_m, &map.fr_N_m, &map.m_Nm_m})
+    v->assign(sz, 0.0);
+  const BladeSystem sys(model, op, c, lam_i, opt.hub_motion);
+  const AeroContext ctx = BladeSystemAccess::context(sys);
+  for (int j = 0; j < M; ++j)
+    detail::azimuth_aero(model, ctx, kTwoPi * j / M, s.motion[static_cast<std::size_t>(j)], &map,
+                         j);
+  return r;
+}
+
+}  // namespace
+
+RotorEvaluation RotorResponse::evaluation() const {
+  RotorEvaluation e;
+  e.converged = converged;
+  e.hub_mean = hub_mean;
+  e.thrust_N = thrust_N;
+  e.CT = CT;
+  e.power_W = power_W;
+  e.torque_Nm = torque_Nm;
+  e.mu = mu;
+  e.lambda = lambda;
+  e.lambda_i = lambda_i;
+  e.beta0_rad = beta0_rad;
+  e.beta1c_rad = beta1c_rad;
+  e.beta1s_rad = beta1s_rad;
+  return e;
+}
+
+RotorResponse solve_response(const RotorModel& model, const OperatingPoint& op,
+                             const Controls& controls, const ResponseOptions& options,
+                             Workspace& workspace) {
+  return solve(model, op, controls, options, workspace, true);
+}
+
+RotorEvaluation evaluate(const RotorModel& model, const OperatingPoint& op,
+                         const Controls& controls, const ResponseOptions& options,
+                         Workspace& workspace) {
+  return solve(model, op, controls, options, workspace, false).evaluation();
+}
+
+}  // namespace rotordyn::rotor
