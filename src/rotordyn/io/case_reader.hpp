@@ -32,7 +32,9 @@ struct Range {
   bool max_exclusive = false;
 
   static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range non_negative() {
+    return {0.0, std::numeric_limits<double>::infinity(), false, false};
+  }
   static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
 };
 
@@ -72,7 +74,9 @@ class Section {
                                     Range range = {}, bool required = true) const;
 
   /// An angle in radians. Written as `key: "8 deg"` (unit required), or as a bare number
-  /// under `key_deg:` or `key_rad:`. A bare number under `key` is an error.
+  /// under `key_deg:` or `key_rad:`. A bare number under `key` is an error. Two forms in one
+  /// file are an error; across layers the most derived wins (--set, then the case file, then
+  /// the file it extends). Recorded in understood() under `key`, in radians.
   double angle(std::string_view key, Range range_rad = {},
                std::optional<double> default_rad = std::nullopt) const;
   std::optional<double> optional_angle(std::string_view key, Range range_rad = {}) const;
@@ -80,9 +84,11 @@ class Section {
   /// A dimensionless number (no unit string allowed, except "%" which divides by 100).
   double number(std::string_view key, Range range = {},
                 std::optional<double> default_value = std::nullopt) const;
-  int integer(std::string_view key, int min, int max, std::optional<int> default_value = std::nullopt) const;
+  int integer(std::string_view key, int min, int max,
+              std::optional<int> default_value = std::nullopt) const;
   bool boolean(std::string_view key, std::optional<bool> default_value = std::nullopt) const;
-  std::string string(std::string_view key, std::optional<std::string> default_value = std::nullopt) const;
+  std::string string(std::string_view key,
+                     std::optional<std::string> default_value = std::nullopt) const;
   /// One of `allowed`; anything else is an error listing them (with "did you mean").
   std::string choice(std::string_view key, const std::vector<std::string>& allowed,
                      std::optional<std::string> default_value = std::nullopt) const;
@@ -120,6 +126,10 @@ class CaseFile : public std::enable_shared_from_this<CaseFile> {
   Section root();
   /// Everything read so far, in SI, as nested JSON (the "case as understood").
   const nlohmann::json& understood() const;
+  /// Errors on the first key anywhere in the case (in file order) that no accessor read,
+  /// as Section::finish() does for one section; covers sections no reader opened and keys
+  /// created by `--set`. Call once after the whole case has been read.
+  void finish_all() const;
 
   struct Impl;
   ~CaseFile();

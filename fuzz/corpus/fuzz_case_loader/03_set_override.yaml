@@ -1,0 +1,3 @@
+--set rotor.radius=28 ft
+rotor:
+  radius: 8 m

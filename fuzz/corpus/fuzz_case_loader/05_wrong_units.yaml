@@ -1,0 +1,4 @@
+rotor:
+  radius: 3 kg
+  twist: 8
+  twist_deg: 8

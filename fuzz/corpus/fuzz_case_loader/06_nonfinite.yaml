@@ -1,0 +1,4 @@
+rotor:
+  radius: .nan
+  speed: -.inf
+  omega: 1e999 rpm

@@ -1,0 +1,3 @@
+rotor:
+  radius: 8 m
+	blades: 4

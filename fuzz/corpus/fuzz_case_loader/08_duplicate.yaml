@@ -1,0 +1,3 @@
+rotor:
+  radius: 8 m
+  radius: 9 m

@@ -1,0 +1,3 @@
+extends: base.yaml
+rotor:
+  radius: 8 m

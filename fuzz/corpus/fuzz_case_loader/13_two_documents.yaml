@@ -1,0 +1,3 @@
+rotor: 1
+---
+flight: 2

@@ -1,0 +1,6 @@
+flight:
+  speed: "150 kt"
+  name: |
+    multi
+    line
+  temperature: 15 degC

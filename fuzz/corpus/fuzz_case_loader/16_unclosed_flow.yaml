@@ -1,0 +1,2 @@
+rotor:
+  radius: [8, 9

@@ -1,0 +1,4 @@
+airfoils:
+  - radius: 1 m
+  - 3
+  - airfoils: [{file: /etc/hostname}]

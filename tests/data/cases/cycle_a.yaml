@@ -1,0 +1,3 @@
+extends: cycle_b.yaml
+rotor:
+  radius: 8 m

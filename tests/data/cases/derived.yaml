@@ -1,0 +1,5 @@
+extends: base.yaml
+rotor:
+  twist_deg: -12
+flight:
+  speed: 120 kt
