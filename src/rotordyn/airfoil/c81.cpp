@@ -62,7 +62,7 @@ NumberStatus parse_number(std::string_view field, double& out) {
   std::string_view s = trim(field);
   if (s.empty()) return NumberStatus::kBlank;
   if (s.size() > 40) return NumberStatus::kBad;
-  char buf[48];
+  char buf[48] = {};
   std::size_t n = 0;
   for (char c : s) buf[n++] = (c == 'D' || c == 'd') ? 'E' : c;
   const char* begin = buf;
