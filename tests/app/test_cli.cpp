@@ -203,3 +203,29 @@ TEST(Cli, UntrimmableCaseExitsOneWithBestIterate) {
   }
   EXPECT_TRUE(named) << "the residual that did not converge is named";
 }
+
+// issue 3, "Bad input and failure": non-physical requests end with a clear message (exit 2).
+TEST(Cli, NonPhysicalRequestsAreClearErrors) {
+  const std::string base = "extends: " + std::string(ROTORDYN_SOURCE_DIR) + "/examples/seed004/baseline.yaml\n";
+  struct Case {
+    const char* name;
+    std::string text;
+    const char* expect;
+  };
+  const Case cases[] = {
+      {"zero-blades.yaml", base + "rotor:\n  blades: 0\n", "rotor.blades"},
+      {"negative-speed.yaml",
+       base + "flight:\n  mu: null\n  speed: \"-10 kt\"\n", "flight.speed"},
+      {"negative-radius.yaml", base + "rotor:\n  radius: \"-5 m\"\n", "rotor.radius"},
+      {"bare-angle.yaml", base + "rotor:\n  twist: -8\n", "rotor.twist"},
+  };
+  for (const Case& c : cases) {
+    const fs::path p = write_case(c.name, c.text);
+    const fs::path out = scratch(std::string("np-") + c.name);
+    const RunResult r = run("run " + p.string() + " -o " + out.string());
+    EXPECT_EQ(r.status, 2) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find(c.name), std::string::npos) << "names the file: " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.name;
+  }
+}

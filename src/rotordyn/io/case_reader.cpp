@@ -862,10 +862,9 @@ const std::string kAngleExpected = "an angle (e.g. \"8 deg\" or \"0.14 rad\")";
 
 }  // namespace
 
-bool Section::has(std::string_view key) const {
-  auto& st = file_->impl().state(path_);
-  return st.node && st.node->kind == CaseNode::Kind::kMap && st.node->find(key) != nullptr;
-}
+// A key written with no value ("mu:" or "mu: null") counts as absent, so that an overlay
+// can remove a value it inherits through `extends` (docs/case-files.md).
+bool Section::has(std::string_view key) const { return given(look(*file_, path_, key)); }
 
 std::vector<std::string> Section::keys() const {
   auto& st = file_->impl().state(path_);

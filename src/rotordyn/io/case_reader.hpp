@@ -51,6 +51,8 @@ class Section {
  public:
   /// Dotted path of this section ("" for the root).
   const std::string& path() const;
+  /// True when the key is present with a value. A key written with no value ("mu:" or
+  /// "mu: null") counts as absent, so an overlay can remove an inherited value.
   bool has(std::string_view key) const;
   /// Keys present in the file for this section, in file order.
   std::vector<std::string> keys() const;
