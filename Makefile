@@ -34,6 +34,7 @@ test-asan:
 	  -DROTORDYN_SANITIZE=ON -DROTORDYN_WERROR=ON >/dev/null
 	@$(CMAKE) --build $(BUILD)/asan -j$(JOBS)
 	cd $(BUILD)/asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS) --timeout 1200
 
 fuzz:

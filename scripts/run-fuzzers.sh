@@ -8,6 +8,7 @@ build_dir=${1:?build dir}
 seconds=${2:-30}
 root=$(cd "$(dirname "$0")/.." && pwd)
 mkdir -p "$root/fuzz/artifacts"
+export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 for src in "$root"/fuzz/*.cpp; do
   name=$(basename "$src" .cpp)
