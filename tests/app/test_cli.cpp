@@ -46,7 +46,8 @@ RunResult run(const std::string& args) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("rotordyn_cli_" + std::to_string(getpid())) / name;
+  const fs::path p =
+      fs::temp_directory_path() / ("rotordyn_cli_" + std::to_string(getpid())) / name;
   fs::remove_all(p);
   return p;
 }
@@ -57,7 +58,8 @@ nlohmann::json results(const fs::path& dir) {
 }
 
 fs::path write_case(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("rotordyn_cli_" + std::to_string(getpid())) / name;
+  const fs::path p =
+      fs::temp_directory_path() / ("rotordyn_cli_" + std::to_string(getpid())) / name;
   fs::create_directories(p.parent_path());
   std::ofstream(p) << text;
   return p;
@@ -130,7 +132,8 @@ TEST(Cli, DemoCaseIsTheExampleFile) {
   ASSERT_EQ(a.status, 0) << a.err;
   const fs::path out2 = scratch("demo-vs-run-2");
   ASSERT_EQ(run("demo --quiet -o " + out2.string()).status, 0);
-  EXPECT_EQ(results(out).at("trim").at("controls_deg"), results(out2).at("trim").at("controls_deg"));
+  EXPECT_EQ(results(out).at("trim").at("controls_deg"),
+            results(out2).at("trim").at("controls_deg"));
 }
 
 // issue 3: `--set flight.mu=0.1|0.2|0.3` must work on the seed 004 example.
@@ -138,8 +141,9 @@ TEST(Cli, SetOverridesTheAdvanceRatio) {
   double last_alpha = -1.0;
   for (const char* mu : {"0.1", "0.2", "0.3"}) {
     const fs::path out = scratch(std::string("seed004-") + mu);
-    const RunResult r = run(std::string("run --quiet examples/seed004/baseline.yaml --set flight.mu=") +
-                      mu + " -o " + out.string());
+    const RunResult r =
+        run(std::string("run --quiet examples/seed004/baseline.yaml --set flight.mu=") + mu +
+            " -o " + out.string());
     ASSERT_EQ(r.status, 0) << r.err;
     const nlohmann::json j = results(out);
     EXPECT_DOUBLE_EQ(j.at("case").at("flight").at("mu").get<double>(), std::stod(mu));
@@ -160,9 +164,9 @@ TEST(Cli, CheckPrintsTheCaseInSI) {
 
 // INTERFACE.md: bad input exits 2, names file, line, key and expectation, writes nothing.
 TEST(Cli, BadInputExitsTwoAndWritesNothing) {
-  const fs::path bad = write_case("bad-radius.yaml",
-                                  "extends: " + std::string(ROTORDYN_SOURCE_DIR) +
-                                      "/examples/seed004/baseline.yaml\nrotor:\n  radius: \"3 kg\"\n");
+  const fs::path bad = write_case(
+      "bad-radius.yaml", "extends: " + std::string(ROTORDYN_SOURCE_DIR) +
+                             "/examples/seed004/baseline.yaml\nrotor:\n  radius: \"3 kg\"\n");
   const fs::path out = scratch("bad");
   const RunResult r = run("run " + bad.string() + " -o " + out.string());
   EXPECT_EQ(r.status, 2);
@@ -171,7 +175,8 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_NE(r.err.find("length"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out)) << "nothing may be written for bad input";
 
-  const RunResult s = run("run examples/seed004/baseline.yaml --set rotor.radiuss=3 -o " + out.string());
+  const RunResult s =
+      run("run examples/seed004/baseline.yaml --set rotor.radiuss=3 -o " + out.string());
   EXPECT_EQ(s.status, 2);
   EXPECT_NE(s.err.find("radius"), std::string::npos) << "did-you-mean hint: " << s.err;
   EXPECT_FALSE(fs::exists(out));
@@ -184,12 +189,12 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
 // converged: false, its best iterate and residuals, never NaN. C_T/σ = 0.4 is far beyond
 // the stall of the NACA 0012 table.
 TEST(Cli, UntrimmableCaseExitsOneWithBestIterate) {
-  const fs::path c = write_case("stall.yaml",
-                                "extends: " + std::string(ROTORDYN_SOURCE_DIR) +
-                                    "/examples/hsh/aircraft.yaml\n"
-                                    "analysis: [trim]\n"
-                                    "flight: {speed: \"100 kt\", shaft_angle: \"5 deg\"}\n"
-                                    "trim: {type: wind-tunnel, CT_over_sigma: 0.28, max_iterations: 15}\n");
+  const fs::path c = write_case(
+      "stall.yaml", "extends: " + std::string(ROTORDYN_SOURCE_DIR) +
+                        "/examples/hsh/aircraft.yaml\n"
+                        "analysis: [trim]\n"
+                        "flight: {speed: \"100 kt\", shaft_angle: \"5 deg\"}\n"
+                        "trim: {type: wind-tunnel, CT_over_sigma: 0.28, max_iterations: 15}\n");
   const fs::path out = scratch("stall");
   const RunResult r = run("run --quiet " + c.string() + " -o " + out.string());
   EXPECT_EQ(r.status, 1) << r.out << r.err;
@@ -206,7 +211,8 @@ TEST(Cli, UntrimmableCaseExitsOneWithBestIterate) {
 
 // issue 3, "Bad input and failure": non-physical requests end with a clear message (exit 2).
 TEST(Cli, NonPhysicalRequestsAreClearErrors) {
-  const std::string base = "extends: " + std::string(ROTORDYN_SOURCE_DIR) + "/examples/seed004/baseline.yaml\n";
+  const std::string base =
+      "extends: " + std::string(ROTORDYN_SOURCE_DIR) + "/examples/seed004/baseline.yaml\n";
   struct Case {
     const char* name;
     std::string text;
@@ -214,8 +220,7 @@ TEST(Cli, NonPhysicalRequestsAreClearErrors) {
   };
   const Case cases[] = {
       {"zero-blades.yaml", base + "rotor:\n  blades: 0\n", "rotor.blades"},
-      {"negative-speed.yaml",
-       base + "flight:\n  mu: null\n  speed: \"-10 kt\"\n", "flight.speed"},
+      {"negative-speed.yaml", base + "flight:\n  mu: null\n  speed: \"-10 kt\"\n", "flight.speed"},
       {"negative-radius.yaml", base + "rotor:\n  radius: \"-5 m\"\n", "rotor.radius"},
       {"bare-angle.yaml", base + "rotor:\n  twist: -8\n", "rotor.twist"},
   };

@@ -39,9 +39,10 @@ trim::Seed001Problem seed001_problem(const spec::CaseSpec& s, const rotor::Rotor
   const rotor::RotorSpec& r = s.rotor;
   if (r.airfoils.stations().size() != 1 || !r.chord_table.empty() || !r.twist_table.empty() ||
       r.taper_ratio != 1.0) {
-    throw InputError({"", 0, 0, "trim.method"},
-                     "method 'seed001-thrust-moment' models a rectangular blade with linear twist "
-                     "and one airfoil (seed 001); this rotor has tables, taper or several airfoils");
+    throw InputError(
+        {"", 0, 0, "trim.method"},
+        "method 'seed001-thrust-moment' models a rectangular blade with linear twist "
+        "and one airfoil (seed 001); this rotor has tables, taper or several airfoils");
   }
   const double R = r.radius_m, e = r.hinge_offset_m, omega = r.rotor_speed_rad_s;
   const double tip = R * omega, area = kPi * R * R;
@@ -78,7 +79,7 @@ trim::Seed001Problem seed001_problem(const spec::CaseSpec& s, const rotor::Rotor
 }
 
 nlohmann::json loads_json(const rotor::HubLoads& h) {
-  return {{"Fx_N", h.Fx_N}, {"Fy_N", h.Fy_N}, {"Fz_N", h.Fz_N},
+  return {{"Fx_N", h.Fx_N},   {"Fy_N", h.Fy_N},   {"Fz_N", h.Fz_N},
           {"Mx_Nm", h.Mx_Nm}, {"My_Nm", h.My_Nm}, {"Mz_Nm", h.Mz_Nm}};
 }
 
@@ -139,7 +140,8 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
         const double CT = s.trim.thrust_target == trim::ThrustTarget::kCT
                               ? s.trim.thrust_value
                               : s.trim.thrust_value * model.solidity();
-        const double thrust_N = CT * out.operating_point.density_kg_m3 * model.disk_area_m2() * tip * tip;
+        const double thrust_N =
+            CT * out.operating_point.density_kg_m3 * model.disk_area_m2() * tip * tip;
         w.seed001 = seed001_problem(s, model, out.operating_point, thrust_N);
       }
       out.trim = trim::trim_wind_tunnel(evaluator, w, s.trim.options);
@@ -161,11 +163,11 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
     controls = out.trim->controls;
     out.converged = out.trim->converged;
     if (progress) {
-      *progress << fmt::format("rotordyn: trim {} after {} iterations ({} rotor evaluations), "
-                               "residual {:.3g}\n",
-                               out.trim->converged ? "converged" : "DID NOT CONVERGE",
-                               out.trim->iterations, out.trim->evaluations,
-                               out.trim->residual_norm);
+      *progress << fmt::format(
+          "rotordyn: trim {} after {} iterations ({} rotor evaluations), "
+          "residual {:.3g}\n",
+          out.trim->converged ? "converged" : "DID NOT CONVERGE", out.trim->iterations,
+          out.trim->evaluations, out.trim->residual_norm);
     }
   }
   // Full response (histories, maps, harmonics) at the final controls.
@@ -207,11 +209,20 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
     tj["residual_norm"] = io::json_number(t.residual_norm);
     nlohmann::json res = nlohmann::json::array();
     for (const trim::NamedResidual& n : t.residuals) {
-      res.push_back({{"name", n.name}, {"value", io::json_number(n.value)}, {"unit", n.unit},
-                     {"scaled", io::json_number(n.scaled)}, {"converged", n.converged}});
+      res.push_back({{"name", n.name},
+                     {"value", io::json_number(n.value)},
+                     {"unit", n.unit},
+                     {"scaled", io::json_number(n.scaled)},
+                     {"converged", n.converged}});
     }
     tj["residuals"] = res;
     tj["message"] = t.message;
+    nlohmann::json history = nlohmann::json::array();
+    for (const trim::TrimIteration& it : t.history) {
+      history.push_back(
+          {{"iteration", it.iteration}, {"residual_norm", io::json_number(it.residual_norm)}});
+    }
+    tj["history"] = history;  // also trim_convergence.csv, with the unknowns
     tj["controls_deg"] = controls_deg;
     if (t.has_tail_rotor) {
       tj["tail_rotor"] = {{"thrust_N", t.tail_rotor_thrust_N}};
@@ -232,10 +243,15 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
     tj["CT_over_sigma"] = r.CT / sigma_solidity;
     j["trim"] = tj;
 
-    io::CsvTable hist({{"iteration", "-"}, {"residual_norm", "-"}, {"theta0", "deg"},
-                       {"theta1c", "deg"}, {"theta1s", "deg"}});
+    io::CsvTable hist({{"iteration", "-"},
+                       {"residual_norm", "-"},
+                       {"theta0", "deg"},
+                       {"theta1c", "deg"},
+                       {"theta1s", "deg"}});
     for (const trim::TrimIteration& it : t.history) {
-      const auto u = [&](std::size_t k) { return k < it.unknowns.size() ? it.unknowns[k] * kDeg : 0.0; };
+      const auto u = [&](std::size_t k) {
+        return k < it.unknowns.size() ? it.unknowns[k] * kDeg : 0.0;
+      };
       hist.add_row({double(it.iteration), it.residual_norm, u(0), u(1), u(2)});
     }
     dir.add_table("trim_convergence.csv", hist);
@@ -258,9 +274,12 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
 
   nlohmann::json hub;
   hub["mean"] = loads_json(r.hub_mean);
-  hub["named"] = {{"thrust_N", r.thrust_N},       {"H_force_N", r.h_force_N},
-                  {"side_force_N", r.side_force_N}, {"pitch_moment_Nm", r.pitch_moment_Nm},
-                  {"roll_moment_Nm", r.roll_moment_Nm}, {"torque_Nm", r.torque_Nm},
+  hub["named"] = {{"thrust_N", r.thrust_N},
+                  {"H_force_N", r.h_force_N},
+                  {"side_force_N", r.side_force_N},
+                  {"pitch_moment_Nm", r.pitch_moment_Nm},
+                  {"roll_moment_Nm", r.roll_moment_Nm},
+                  {"torque_Nm", r.torque_Nm},
                   {"power_W", r.power_W}};
   // Harmonics below 1e-12 of the component's largest are numerical noise of identical blades.
   hub["harmonics"] = harmonics_json(r.hub_harmonics, 1e-12);
@@ -282,10 +301,11 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
         if (h.n == 0) mean[std::string(kComponents[comp]) + "_" + (comp < 3 ? "N" : "Nm")] = h.cos;
       }
     }
-    blades.push_back({{"blade", k + 1},
-                      {"frame", "rotating blade frame (x radial, y in the direction of rotation, z up)"},
-                      {"mean", mean},
-                      {"harmonics", harmonics_json(hk, 0.0)}});
+    blades.push_back(
+        {{"blade", k + 1},
+         {"frame", "rotating blade frame (x radial, y in the direction of rotation, z up)"},
+         {"mean", mean},
+         {"harmonics", harmonics_json(hk, 0.0)}});
   }
   hub["blade_root"] = blades;
   j["hub_loads"] = hub;
@@ -316,10 +336,19 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
     dir.add_table("hub_loads.csv", hubt);
     dir.add_table("blade_root_loads.csv", roott);
 
-    io::CsvTable harm({{"n", "-"}, {"Fx_cos", "N"}, {"Fx_sin", "N"}, {"Fy_cos", "N"},
-                       {"Fy_sin", "N"}, {"Fz_cos", "N"}, {"Fz_sin", "N"}, {"Mx_cos", "N m"},
-                       {"Mx_sin", "N m"}, {"My_cos", "N m"}, {"My_sin", "N m"},
-                       {"Mz_cos", "N m"}, {"Mz_sin", "N m"}});
+    io::CsvTable harm({{"n", "-"},
+                       {"Fx_cos", "N"},
+                       {"Fx_sin", "N"},
+                       {"Fy_cos", "N"},
+                       {"Fy_sin", "N"},
+                       {"Fz_cos", "N"},
+                       {"Fz_sin", "N"},
+                       {"Mx_cos", "N m"},
+                       {"Mx_sin", "N m"},
+                       {"My_cos", "N m"},
+                       {"My_sin", "N m"},
+                       {"Mz_cos", "N m"},
+                       {"Mz_sin", "N m"}});
     const std::size_t nh = r.hub_harmonics[0].size();
     for (std::size_t n = 0; n < nh; ++n) {
       std::vector<double> row = {double(r.hub_harmonics[0][n].n)};
@@ -333,14 +362,21 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
   }
   const rotor::AirloadMap& m = r.airloads;
   if (s.output.airload_map && m.radial > 0) {
-    io::CsvTable map({{"r/R", "-"}, {"psi", "deg"}, {"alpha", "deg"}, {"mach", "-"},
-                      {"cl", "-"}, {"cd", "-"}, {"cm", "-"}, {"Fz", "N/m"}, {"Fx", "N/m"},
+    io::CsvTable map({{"r/R", "-"},
+                      {"psi", "deg"},
+                      {"alpha", "deg"},
+                      {"mach", "-"},
+                      {"cl", "-"},
+                      {"cd", "-"},
+                      {"cm", "-"},
+                      {"Fz", "N/m"},
+                      {"Fx", "N/m"},
                       {"M", "N m/m"}});
     for (int jj = 0; jj < m.azimuthal; ++jj) {
       for (int i = 0; i < m.radial; ++i) {
         const std::size_t k = static_cast<std::size_t>(jj) * m.radial + i;
-        map.add_row({m.r_over_R[i], m.psi_rad[jj] * kDeg, m.alpha_rad[k] * kDeg, m.mach[k],
-                     m.cl[k], m.cd[k], m.cm[k], m.fz_N_m[k], m.fx_N_m[k], m.m_Nm_m[k]});
+        map.add_row({m.r_over_R[i], m.psi_rad[jj] * kDeg, m.alpha_rad[k] * kDeg, m.mach[k], m.cl[k],
+                     m.cd[k], m.cm[k], m.fz_N_m[k], m.fx_N_m[k], m.m_Nm_m[k]});
       }
     }
     dir.add_table("airload_map.csv", map);
@@ -363,7 +399,8 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
     for (int i = 0; i < m.radial; ++i) {
       std::vector<double> row = {m.r_over_R[i]};
       for (int jj : js) row.push_back(m.fz_N_m[static_cast<std::size_t>(jj) * m.radial + i]);
-      for (int jj : js) row.push_back(m.alpha_rad[static_cast<std::size_t>(jj) * m.radial + i] * kDeg);
+      for (int jj : js)
+        row.push_back(m.alpha_rad[static_cast<std::size_t>(jj) * m.radial + i] * kDeg);
       span.add_row(row);
     }
     dir.add_table("spanwise.csv", span);
@@ -376,15 +413,17 @@ void print_summary(const spec::CaseSpec& s, const CaseOutcome& o, std::ostream& 
   out << fmt::format("rotordyn {}: case '{}'\n", ROTORDYN_VERSION, s.name);
   if (o.trim) {
     const trim::TrimResult& t = *o.trim;
-    out << fmt::format("  trim        {} ({}), {} iterations, {} rotor evaluations, residual {:.2e}\n",
-                       t.converged ? "converged" : "NOT CONVERGED", t.method, t.iterations,
-                       t.evaluations, t.residual_norm);
+    out << fmt::format(
+        "  trim        {} ({}), {} iterations, {} rotor evaluations, residual {:.2e}\n",
+        t.converged ? "converged" : "NOT CONVERGED", t.method, t.iterations, t.evaluations,
+        t.residual_norm);
     if (!t.converged) out << "  " << t.message << "\n";
     if (s.trim.kind == spec::TrimSpec::Kind::kFreeFlight) {
       out << fmt::format("  attitude    alpha_shaft {:.3f} deg   phi_shaft {:.3f} deg\n",
                          t.alpha_shaft_rad * kDeg, t.phi_shaft_rad * kDeg);
     }
-    if (t.has_tail_rotor) out << fmt::format("  tail rotor  thrust {:.1f} N\n", t.tail_rotor_thrust_N);
+    if (t.has_tail_rotor)
+      out << fmt::format("  tail rotor  thrust {:.1f} N\n", t.tail_rotor_thrust_N);
   }
   out << fmt::format("  controls    theta0 {:.3f} deg   theta1c {:.3f} deg   theta1s {:.3f} deg\n",
                      c.theta0_rad * kDeg, c.theta1c_rad * kDeg, c.theta1s_rad * kDeg);
@@ -392,8 +431,9 @@ void print_summary(const spec::CaseSpec& s, const CaseOutcome& o, std::ostream& 
                      r.beta0_rad * kDeg, r.beta1c_rad * kDeg, r.beta1s_rad * kDeg);
   out << fmt::format("  inflow      mu {:.4f}   lambda {:.5f}   lambda_i {:.5f}\n", r.mu, r.lambda,
                      r.lambda_i);
-  out << fmt::format("  rotor       thrust {:.1f} N   CT {:.6f}   torque {:.1f} N m   power {:.1f} kW\n",
-                     r.thrust_N, r.CT, r.torque_Nm, r.power_W / 1000.0);
+  out << fmt::format(
+      "  rotor       thrust {:.1f} N   CT {:.6f}   torque {:.1f} N m   power {:.1f} kW\n",
+      r.thrust_N, r.CT, r.torque_Nm, r.power_W / 1000.0);
   const int N = s.rotor.num_blades;
   out << fmt::format("  hub loads at {}/rev (hub frame; magnitude of cos/sin pair):\n", N);
   for (int k = 1; k <= 2; ++k) {

@@ -16,9 +16,9 @@ namespace rotordyn::app {
 
 /// What one case produced.
 struct CaseOutcome {
-  bool converged = true;            ///< every analysis converged
+  bool converged = true;  ///< every analysis converged
   std::optional<trim::TrimResult> trim;
-  rotor::RotorResponse response;    ///< at the trimmed (or given) controls
+  rotor::RotorResponse response;  ///< at the trimmed (or given) controls
   rotor::OperatingPoint operating_point;
 };
 

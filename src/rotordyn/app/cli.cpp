@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "rotordyn/app/cmd_airfoil.hpp"
 #include "rotordyn/app/commands.hpp"
@@ -50,8 +50,7 @@ int run_cli(int argc, char** argv) {
   std::string case_path;
 
   CLI::App* demo = app.add_subcommand("demo", "run the embedded default case (no file needed)");
-  demo->add_option("-o,--out", run_options.out_dir, "results directory")
-      ->capture_default_str();
+  demo->add_option("-o,--out", run_options.out_dir, "results directory")->capture_default_str();
   demo->add_flag("--plots", run_options.plots, "also render PNG plots");
 
   CLI::App* run = app.add_subcommand("run", "run the analyses of a case file");
@@ -62,7 +61,8 @@ int run_cli(int argc, char** argv) {
       ->take_all();
   run->add_flag("--plots", run_options.plots, "also render PNG plots");
 
-  CLI::App* check = app.add_subcommand("check", "validate a case file; print it as understood (SI)");
+  CLI::App* check =
+      app.add_subcommand("check", "validate a case file; print it as understood (SI)");
   check->add_option("case", case_path, "case file (YAML)")->required();
   check->add_option("--set", run_options.set_overrides, "override a value (repeatable)")
       ->take_all();

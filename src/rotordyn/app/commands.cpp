@@ -81,10 +81,11 @@ int command_run(const std::string& case_path, const RunOptions& options, std::os
 }
 
 int command_demo(const RunOptions& options, std::ostream& out) {
-  const std::filesystem::path base = std::filesystem::path(ROTORDYN_SOURCE_DIR) / "examples" / "generic";
-  const auto file = io::CaseFile::load_string(kDemoCaseText, std::string("demo:") + kDemoCasePath,
-                                              parse_overrides(options.set_overrides),
-                                              base.string());
+  const std::filesystem::path base =
+      std::filesystem::path(ROTORDYN_SOURCE_DIR) / "examples" / "generic";
+  const auto file =
+      io::CaseFile::load_string(kDemoCaseText, std::string("demo:") + kDemoCasePath,
+                                parse_overrides(options.set_overrides), base.string());
   return run_loaded(*file, options, out);
 }
 

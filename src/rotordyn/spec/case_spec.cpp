@@ -26,8 +26,7 @@ bool has_angle(const Section& s, std::string_view key) {
 }
 
 // Exactly one of two alternative keys may be given.
-void at_most_one(const Section& s, bool a, std::string_view key_a, bool b,
-                 std::string_view key_b) {
+void at_most_one(const Section& s, bool a, std::string_view key_a, bool b, std::string_view key_b) {
   if (a && b) {
     s.fail(key_b, fmt::format("give either '{}' or '{}', not both", key_a, key_b));
   }
@@ -46,24 +45,23 @@ blade::RadialTable read_radial_table(const Section& s, std::string_view key,
   }
   for (std::size_t i = 1; i < table.r_over_R.size(); ++i) {
     if (!(table.r_over_R[i] > table.r_over_R[i - 1])) {
-      s.fail(key, fmt::format("stations r must increase strictly (row {} has r = {} after {})",
-                              i, table.r_over_R[i], table.r_over_R[i - 1]));
+      s.fail(key, fmt::format("stations r must increase strictly (row {} has r = {} after {})", i,
+                              table.r_over_R[i], table.r_over_R[i - 1]));
     }
   }
-  if (table.r_over_R.empty()) s.fail(key, "a list of at least one {r: ..., " + std::string(value_key) + ": ...} row");
+  if (table.r_over_R.empty())
+    s.fail(key, "a list of at least one {r: ..., " + std::string(value_key) + ": ...} row");
   return table;
 }
 
 AtmosphereSpec read_atmosphere(const Section& s) {
   AtmosphereSpec a;
-  a.altitude_m = s.quantity("altitude", "m",
-                            Range::closed(atmosphere::kMinAltitude_m, atmosphere::kMaxAltitude_m),
-                            0.0);
-  a.temperature_offset_K =
-      s.quantity("temperature_offset", "K",
-                 Range::closed(-atmosphere::kMaxTemperatureOffset_K,
-                               atmosphere::kMaxTemperatureOffset_K),
-                 0.0);
+  a.altitude_m = s.quantity(
+      "altitude", "m", Range::closed(atmosphere::kMinAltitude_m, atmosphere::kMaxAltitude_m), 0.0);
+  a.temperature_offset_K = s.quantity(
+      "temperature_offset", "K",
+      Range::closed(-atmosphere::kMaxTemperatureOffset_K, atmosphere::kMaxTemperatureOffset_K),
+      0.0);
   const atmosphere::AirState air = atmosphere::isa(a.altitude_m, a.temperature_offset_K);
   a.density_kg_m3 = air.density_kg_per_m3;
   a.temperature_K = air.temperature_K;
@@ -95,11 +93,13 @@ airfoil::AirfoilPtr read_airfoil(const Section& s) {
   p.cd2_per_rad2 = s.number("cd2", Range::non_negative(), 0.0);
   p.cm0 = s.number("cm0", {}, 0.0);
   p.stall = s.boolean("stall", false);
-  p.alpha_stall_pos_rad = s.angle("stall_angle", Range::closed(0.0, kPi / 2), p.alpha_stall_pos_rad);
+  p.alpha_stall_pos_rad =
+      s.angle("stall_angle", Range::closed(0.0, kPi / 2), p.alpha_stall_pos_rad);
   p.alpha_stall_neg_rad =
       s.angle("negative_stall_angle", Range::closed(-kPi / 2, 0.0), -p.alpha_stall_pos_rad);
   const std::string post = s.choice("post_stall", {"hold-lift", "flat-plate"}, "hold-lift");
-  p.post_stall = post == "flat-plate" ? airfoil::PostStall::kFlatPlate : airfoil::PostStall::kHoldLift;
+  p.post_stall =
+      post == "flat-plate" ? airfoil::PostStall::kFlatPlate : airfoil::PostStall::kHoldLift;
   p.prandtl_glauert = s.boolean("prandtl_glauert", false);
   s.finish();
   return std::make_shared<airfoil::LinearAirfoil>(p);
@@ -155,8 +155,8 @@ void read_rotor(const Section& s, const AtmosphereSpec& atm, rotor::RotorSpec& r
   const bool has_twist = has_angle(s, "twist"), has_twist_table = s.has("twist_table");
   at_most_one(s, has_twist, "twist", has_twist_table, "twist_table");
   if (has_twist_table) {
-    r.twist_table = read_radial_table(s, "twist_table", "twist", "rad", true,
-                                      Range::closed(-kPi / 2, kPi / 2));
+    r.twist_table =
+        read_radial_table(s, "twist_table", "twist", "rad", true, Range::closed(-kPi / 2, kPi / 2));
   } else {
     r.linear_twist_rad = s.angle("twist", Range::closed(-kPi / 2, kPi / 2), 0.0);
   }
@@ -164,7 +164,8 @@ void read_rotor(const Section& s, const AtmosphereSpec& atm, rotor::RotorSpec& r
   // airfoils
   const bool has_af = s.has("airfoil"), has_afs = s.has("airfoils");
   at_most_one(s, has_af, "airfoil", has_afs, "airfoils");
-  if (!has_af && !has_afs) s.fail("airfoil", "an 'airfoil:' mapping or an 'airfoils:' list is required");
+  if (!has_af && !has_afs)
+    s.fail("airfoil", "an 'airfoil:' mapping or an 'airfoils:' list is required");
   if (has_af) {
     r.airfoils = airfoil::SpanwiseAirfoils(read_airfoil(s.section("airfoil", true)));
   } else {
@@ -183,8 +184,9 @@ void read_rotor(const Section& s, const AtmosphereSpec& atm, rotor::RotorSpec& r
   // hub and structure
   const bool has_e = s.has("hinge_offset"), has_e_r = s.has("hinge_offset_r");
   at_most_one(s, has_e, "hinge_offset", has_e_r, "hinge_offset_r");
-  r.hinge_offset_m = has_e_r ? s.number("hinge_offset_r", Range{0.0, 0.5, false, false}) * R
-                             : s.quantity("hinge_offset", "m", Range{0.0, 0.5 * R, false, false}, 0.0);
+  r.hinge_offset_m = has_e_r
+                         ? s.number("hinge_offset_r", Range{0.0, 0.5, false, false}) * R
+                         : s.quantity("hinge_offset", "m", Range{0.0, 0.5 * R, false, false}, 0.0);
   r.precone_rad = s.angle("precone", Range::closed(-0.3, 0.3), 0.0);
   r.delta3_rad = s.angle("delta3", Range::closed(-1.3, 1.3), 0.0);
 
@@ -197,7 +199,8 @@ void read_rotor(const Section& s, const AtmosphereSpec& atm, rotor::RotorSpec& r
       spring = s.quantity(spring_key, "N m/rad", Range::non_negative(), 0.0);
     }
   };
-  spring_or_frequency("flap_spring", "flap_frequency", r.flap_spring_Nm_rad, r.flap_frequency_per_rev);
+  spring_or_frequency("flap_spring", "flap_frequency", r.flap_spring_Nm_rad,
+                      r.flap_frequency_per_rev);
   spring_or_frequency("lag_spring", "lag_frequency", r.lag_spring_Nm_rad, r.lag_frequency_per_rev);
   spring_or_frequency("pitch_spring", "pitch_frequency", r.pitch_spring_Nm_rad,
                       r.pitch_frequency_per_rev);
@@ -231,10 +234,11 @@ void read_rotor(const Section& s, const AtmosphereSpec& atm, rotor::RotorSpec& r
   r.shaft_tilt_rad = s.angle("shaft_tilt", Range::closed(-0.5, 0.5), 0.0);
 
   const std::string bm = s.choice("blade_model", {"flap", "flap-lag-torsion"}, "flap");
-  r.blade_model = bm == "flap" ? rotor::BladeModel::kRigidFlap
-                               : rotor::BladeModel::kRigidFlapLagTorsion;
+  r.blade_model =
+      bm == "flap" ? rotor::BladeModel::kRigidFlap : rotor::BladeModel::kRigidFlapLagTorsion;
   if (r.blade_model == rotor::BladeModel::kRigidFlapLagTorsion && r.pitch_inertia_kg_m2 <= 0.0) {
-    s.fail("pitch_inertia", "a positive feathering inertia (kg m^2) for blade_model flap-lag-torsion");
+    s.fail("pitch_inertia",
+           "a positive feathering inertia (kg m^2) for blade_model flap-lag-torsion");
   }
   s.finish();
 }
@@ -246,8 +250,9 @@ void read_aerodynamics(const Section& s, rotor::AeroOptions& a) {
   }
   a.azimuth_steps = s.integer("azimuth_steps", 8, 1440, 36);
   const std::string tl = s.choice("tip_loss", {"none", "prandtl", "lift-fade"}, "none");
-  a.tip_loss = tl == "prandtl" ? rotor::TipLoss::kPrandtl
-                               : (tl == "lift-fade" ? rotor::TipLoss::kLiftFade : rotor::TipLoss::kNone);
+  a.tip_loss = tl == "prandtl"
+                   ? rotor::TipLoss::kPrandtl
+                   : (tl == "lift-fade" ? rotor::TipLoss::kLiftFade : rotor::TipLoss::kNone);
   a.lift_fade_start_r_over_R = s.number("lift_fade_start", Range{0.5, 1.0, false, true}, 0.97);
   a.reverse_flow = s.boolean("reverse_flow", true);
   a.radial_flow = s.boolean("radial_flow", true);
@@ -272,8 +277,9 @@ void read_flight(const Section& s, const rotor::RotorSpec& r, bool free_flight, 
   f.alpha_shaft_rad = s.angle("shaft_angle", Range::closed(-kPi / 2, kPi / 2), 0.0);
   f.phi_shaft_rad = s.angle("shaft_roll", Range::closed(-kPi / 4, kPi / 4), 0.0);
   if (free_flight && (has_angle(s, "shaft_angle"))) {
-    s.fail("shaft_angle", "no shaft angle in free-flight trim (it is an unknown); use "
-                          "trim.initial.alpha_shaft for the starting value");
+    s.fail("shaft_angle",
+           "no shaft angle in free-flight trim (it is an unknown); use "
+           "trim.initial.alpha_shaft for the starting value");
   }
   const bool has_speed = s.has("speed"), has_mu = s.has("mu");
   at_most_one(s, has_speed, "speed", has_mu, "mu");
@@ -285,10 +291,12 @@ void read_flight(const Section& s, const rotor::RotorSpec& r, bool free_flight, 
   } else {
     f.airspeed_m_s = s.quantity("speed", "m/s", Range::closed(0.0, 0.8 * 340.294), 0.0);
   }
-  f.climb_speed_m_s = s.quantity("climb_speed", "m/s", Range::closed(-0.5 * tip_speed, 0.5 * tip_speed), 0.0);
+  f.climb_speed_m_s =
+      s.quantity("climb_speed", "m/s", Range::closed(-0.5 * tip_speed, 0.5 * tip_speed), 0.0);
   if (f.climb_speed_m_s != 0.0 && f.airspeed_m_s != 0.0) {
-    s.fail("climb_speed", "a climb speed only in axial flight (speed 0); in forward flight the "
-                          "shaft angle sets the flow through the disk");
+    s.fail("climb_speed",
+           "a climb speed only in axial flight (speed 0); in forward flight the "
+           "shaft angle sets the flow through the disk");
   }
   s.finish();
 }
@@ -347,12 +355,14 @@ void read_trim(const Section& s, const AtmosphereSpec& atm, const rotor::RotorSp
                TrimSpec& t) {
   const std::string type = s.choice("type", {"wind-tunnel", "free-flight"});
   t.kind = type == "wind-tunnel" ? TrimSpec::Kind::kWindTunnel : TrimSpec::Kind::kFreeFlight;
-  t.options.method = s.choice("method", {"newton-broyden", "seed001-thrust-moment"}, "newton-broyden");
+  t.options.method =
+      s.choice("method", {"newton-broyden", "seed001-thrust-moment"}, "newton-broyden");
   t.options.tolerance = s.number("tolerance", Range{0.0, 1e-2, true, false}, 1e-8);
   t.options.max_iterations = s.integer("max_iterations", 1, 1000, 50);
   if (t.kind == TrimSpec::Kind::kWindTunnel) {
     const int n = int(s.has("CT")) + int(s.has("CT_over_sigma")) + int(s.has("thrust"));
-    if (n != 1) s.fail("CT", "exactly one thrust target: 'CT', 'CT_over_sigma' or 'thrust' (a force)");
+    if (n != 1)
+      s.fail("CT", "exactly one thrust target: 'CT', 'CT_over_sigma' or 'thrust' (a force)");
     if (s.has("CT")) {
       t.thrust_target = trim::ThrustTarget::kCT;
       t.thrust_value = s.number("CT", Range::closed(-0.05, 0.05));
@@ -366,8 +376,8 @@ void read_trim(const Section& s, const AtmosphereSpec& atm, const rotor::RotorSp
                        (atm.density_kg_m3 * kPi * r.radius_m * r.radius_m * tip * tip);
     }
     const std::string mt = s.choice("moments", {"zero-flapping", "hub-moments"}, "zero-flapping");
-    t.moment_target = mt == "zero-flapping" ? trim::MomentTarget::kZeroFlapping
-                                            : trim::MomentTarget::kHubMoments;
+    t.moment_target =
+        mt == "zero-flapping" ? trim::MomentTarget::kZeroFlapping : trim::MomentTarget::kHubMoments;
     if (t.moment_target == trim::MomentTarget::kHubMoments) {
       t.pitch_moment_Nm = s.quantity("pitch_moment", "N m", {}, 0.0);
       t.roll_moment_Nm = s.quantity("roll_moment", "N m", {}, 0.0);
@@ -375,8 +385,9 @@ void read_trim(const Section& s, const AtmosphereSpec& atm, const rotor::RotorSp
   } else {
     t.lateral = s.boolean("lateral", true);
     if (t.options.method != "newton-broyden") {
-      s.fail("method", "free-flight trim uses method 'newton-broyden' (the seed 001 "
-                       "thrust-moment iteration is a wind-tunnel method)");
+      s.fail("method",
+             "free-flight trim uses method 'newton-broyden' (the seed 001 "
+             "thrust-moment iteration is a wind-tunnel method)");
     }
   }
   if (s.has("initial")) {
@@ -389,7 +400,8 @@ void read_trim(const Section& s, const AtmosphereSpec& atm, const rotor::RotorSp
 }
 
 void read_response(const Section& s, rotor::ResponseOptions& o) {
-  const std::string m = s.choice("method", {"harmonic-balance", "time-integration"}, "harmonic-balance");
+  const std::string m =
+      s.choice("method", {"harmonic-balance", "time-integration"}, "harmonic-balance");
   o.method = m == "harmonic-balance" ? rotor::ResponseMethod::kHarmonicBalance
                                      : rotor::ResponseMethod::kTimeIntegration;
   o.harmonics = s.integer("harmonics", 0, 64, 0);
@@ -434,9 +446,11 @@ CaseSpec read_case(io::CaseFile& file) {
   if (root.has("trim")) read_trim(root.section("trim"), c.atmosphere, c.rotor, c.trim);
   const bool free_flight = c.trim.kind == TrimSpec::Kind::kFreeFlight;
   read_flight(root.section("flight"), c.rotor, free_flight, c.flight);
-  if (root.has("airframe")) read_airframe(root.section("airframe"), c.atmosphere, c.rotor, c.airframe);
+  if (root.has("airframe"))
+    read_airframe(root.section("airframe"), c.atmosphere, c.rotor, c.airframe);
   if (free_flight && !c.airframe.present) {
-    root.fail("airframe", "an 'airframe:' section (weight, drag_area, hub_height) for free-flight trim");
+    root.fail("airframe",
+              "an 'airframe:' section (weight, drag_area, hub_height) for free-flight trim");
   }
   {
     const Section controls = root.section("controls");

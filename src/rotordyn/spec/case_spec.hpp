@@ -75,10 +75,10 @@ struct CaseSpec {
   FlightSpec flight;
   AirframeSpec airframe;
   TrimSpec trim;
-  rotor::Controls controls;          ///< `controls:` (response at fixed controls; trim start)
-  rotor::ResponseOptions response;   ///< `response:`
+  rotor::Controls controls;         ///< `controls:` (response at fixed controls; trim start)
+  rotor::ResponseOptions response;  ///< `response:`
   OutputSpec output;
-  nlohmann::json understood;         ///< the case as understood, SI (rotordyn check)
+  nlohmann::json understood;  ///< the case as understood, SI (rotordyn check)
 };
 
 /// Reads every section of a loaded case; throws InputError naming file, line, key and what
