@@ -34,17 +34,15 @@ TEST(RotorReverseFlow, LinearLiftSwitchMatchesTheLinearAirfoilModel) {
   const RotorEvaluation es = evaluate(ms, flight(ms, 0.35, 5.0 * kDeg), c, o, ws);
   const RotorEvaluation ea = evaluate(ma, flight(ma, 0.35, 5.0 * kDeg), c, o, wa);
   ASSERT_TRUE(es.converged && ea.converged);
-  // They differ only where the flow is nearly normal to the blade (|φ| ≈ 90°, at the edge of
-  // the circle): the switch wraps when U_T < 0, the airfoil when |α| > 90°. Measured: 5e-5 in
-  // C_T, 0.9% in the H-force, 3e-6 rad in β1c.
-  EXPECT_NEAR(es.CT / ea.CT, 1.0, 2e-4);
-  EXPECT_NEAR(es.hub_mean.Fx_N / ea.hub_mean.Fx_N, 1.0, 0.02);
-  EXPECT_NEAR(es.beta1c_rad, ea.beta1c_rad, 2e-5);
+  // Same wrap rule (|α| > 90°) and the same coefficients: equal to solver precision.
+  EXPECT_NEAR(es.CT, ea.CT, 1e-10);
+  EXPECT_NEAR(es.hub_mean.Fx_N, ea.hub_mean.Fx_N, 1e-8 * ea.thrust_N);
+  EXPECT_NEAR(es.beta1c_rad, ea.beta1c_rad, 1e-10);
 }
 
 TEST(RotorReverseFlow, LiftReversesInsideTheReverseFlowCircle) {
   // At ψ = 270°, r/R < μ the flow comes from the trailing edge: with positive pitch and
-  // small U_P the section force is downward (Johnson §5.2). Outboard it is upward.
+  // small U_P the section force is downward (Johnson §5.2). On the advancing side it is upward.
   RotorSpec s = seed004_spec(true);
   s.aero.small_angles = false;
   s.aero.reverse_flow = true;
@@ -67,8 +65,12 @@ TEST(RotorReverseFlow, LiftReversesInsideTheReverseFlowCircle) {
       // θ exceeds the inflow angle: the flow from the trailing edge pushes the plate down.
       EXPECT_LT(map.fz_N_m[k], 0.0) << "r/R = " << map.r_over_R[i];
       ++inside;
-    } else if (map.r_over_R[i] > 0.5) {
-      EXPECT_GT(map.fz_N_m[k], 0.0) << "r/R = " << map.r_over_R[i];
+    }
+    // The same station on the advancing side (ψ = 90°): ordinary flow from the leading edge
+    // with 3° < α < 29° lifts up.
+    const std::size_t k90 = static_cast<std::size_t>(map.azimuthal / 4) * map.radial + i;
+    if (map.ut[k90] > 0.0 && map.alpha_rad[k90] > 0.05 && map.alpha_rad[k90] < 0.5) {
+      EXPECT_GT(map.fz_N_m[k90], 0.0) << "r/R = " << map.r_over_R[i];
       ++outside;
     }
   }

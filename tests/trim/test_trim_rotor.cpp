@@ -1,0 +1,529 @@
+// Trim with the real rotor model (rotor::evaluate as the evaluator), docs/theory/trim.md,
+// "Validation with the rotor model": the seed 004 baseline trimmed in free flight with the
+// first-harmonic analytic rotor and with the full rotor model (seed 004 Fig. 5 and conclusion
+// 2), the seed 001 hsh 150-kt case with both trim methods, and a trim that cannot converge.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "rotordyn/airfoil/c81.hpp"
+#include "rotordyn/airfoil/linear_airfoil.hpp"
+#include "rotordyn/airfoil/table_airfoil.hpp"
+#include "rotordyn/inflow/inflow.hpp"
+#include "rotordyn/rotor/rotor.hpp"
+#include "rotordyn/trim/first_harmonic.hpp"
+#include "rotordyn/trim/seed001.hpp"
+#include "rotordyn/trim/trim.hpp"
+
+namespace rotordyn::trim {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = 180.0 / kPi;
+constexpr double kRho = 1.225;  // sea level ISA [kg/m³]
+
+// ---- seed 004 baseline (Table 1, seed 004 L324–341), as examples/seed004/baseline.yaml ------
+// N = 4, γ = 12, ν_β = 1.1, σ = 0.1, a = 2π, C_d0 = 0.0079, e = 0, no twist; the seed is
+// nondimensional, R = 5 m and ΩR = 200 m/s give it a size (as the example file).
+constexpr double kR004 = 5.0, kTip004 = 200.0;
+
+rotor::RotorSpec seed004_rotor_spec() {
+  rotor::RotorSpec s;
+  s.num_blades = 4;
+  s.radius_m = kR004;
+  s.rotor_speed_rad_s = kTip004 / kR004;
+  s.chord_root_m = 0.1 * kPi * kR004 / 4.0;  // σ = N c / (π R)
+  airfoil::LinearAirfoilParams p;
+  p.lift_slope_per_rad = 2.0 * kPi;
+  p.cd0 = 0.0079;
+  s.airfoils = airfoil::SpanwiseAirfoils(std::make_shared<airfoil::LinearAirfoil>(p));
+  s.mass_input = rotor::MassInput::kLockNumber;
+  s.lock_number = 12.0;
+  s.lock_density_kg_m3 = kRho;
+  s.flap_frequency_per_rev = 1.1;
+  s.blade_model = rotor::BladeModel::kRigidFlap;
+  s.inflow_model = rotor::InflowModel::kUniformMomentum;
+  s.aero.radial_stations = 24;
+  s.aero.azimuth_steps = 36;
+  // Full model: linear lift (seed 004 assumption 3), exact angles, reverse flow, radial flow.
+  s.aero.linear_lift = true;
+  s.aero.small_angles = false;
+  s.aero.reverse_flow = true;
+  return s;
+}
+
+FirstHarmonicRotor seed004_first_harmonic() {
+  FirstHarmonicRotor r;
+  r.num_blades = 4;
+  r.radius_m = kR004;
+  r.tip_speed_m_s = kTip004;
+  r.solidity = 0.1;
+  r.lift_slope = 2.0 * kPi;
+  r.cd0 = 0.0079;
+  r.lock_number = 12.0;
+  r.flap_frequency_per_rev = 1.1;
+  return r;
+}
+
+// Seed 004 vehicle: C_W = 0.0032, f = A/R² · R² = 0.037 R², h2 = 0.426 R, h1 = 0, C_M = 0;
+// 4 × 4 problem without side force (seed 004 Eqs 6–9). Level flight at V = μ ΩR.
+FreeFlightTrimSpec seed004_vehicle(double mu) {
+  FreeFlightTrimSpec f;
+  f.helicopter.weight_N = 0.0032 * kRho * kPi * kR004 * kR004 * kTip004 * kTip004;
+  f.helicopter.drag_area_m2 = 0.037 * kR004 * kR004;
+  f.helicopter.hub_height_m = 0.426 * kR004;
+  f.airspeed_m_s = mu * kTip004;
+  f.density_kg_m3 = kRho;
+  f.radius_m = kR004;
+  f.tip_speed_m_s = kTip004;
+  f.lateral = false;
+  f.initial = {0.09, 0.0, 0.0};
+  return f;
+}
+
+struct TrimPoint {
+  double mu = 0.0;
+  TrimResult fh, full, full1;     // analytic, rotor model (17 flap harmonics), rotor model (1)
+  rotor::RotorResponse response;  // full response at the full-model trim
+};
+
+// μ sweep over 0, 0.05, …, 0.35 with both evaluators, each point started from the previous
+// trim; computed once for the tests below.
+const std::vector<TrimPoint>& seed004_sweep() {
+  static const std::vector<TrimPoint> sweep = [] {
+    const FirstHarmonicRotor fh = seed004_first_harmonic();
+    const rotor::RotorModel model(seed004_rotor_spec());
+    rotor::Workspace ws(model);
+    const rotor::ResponseOptions ro;  // harmonic balance, (Nψ − 1)/2 = 17 harmonics
+    const RotorEvaluator analytic = [&](const rotor::OperatingPoint& op, const rotor::Controls& u) {
+      return evaluate_first_harmonic(fh, op, u);
+    };
+    const RotorEvaluator full = [&](const rotor::OperatingPoint& op, const rotor::Controls& u) {
+      return rotor::evaluate(model, op, u, ro, ws);
+    };
+    rotor::Workspace ws1(model);
+    rotor::ResponseOptions ro1;
+    ro1.harmonics = 1;  // first-harmonic flap response, same aerodynamics
+    const RotorEvaluator full1 = [&](const rotor::OperatingPoint& op, const rotor::Controls& u) {
+      return rotor::evaluate(model, op, u, ro1, ws1);
+    };
+    std::vector<TrimPoint> out;
+    rotor::Controls g_fh{0.09, 0.0, 0.0}, g_full{0.09, 0.0, 0.0};
+    double a_fh = 0.0, a_full = 0.0;
+    for (int k = 0; k <= 7; ++k) {
+      TrimPoint p;
+      p.mu = 0.05 * k;
+      FreeFlightTrimSpec spec = seed004_vehicle(p.mu);
+      spec.initial = g_fh;
+      spec.initial_alpha_shaft_rad = a_fh;
+      p.fh = trim_free_flight(analytic, spec);
+      spec.initial = g_full;
+      spec.initial_alpha_shaft_rad = a_full;
+      p.full = trim_free_flight(full, spec);
+      p.full1 = trim_free_flight(full1, spec);
+      rotor::OperatingPoint op;
+      op.airspeed_m_s = spec.airspeed_m_s;
+      op.alpha_shaft_rad = p.full.alpha_shaft_rad;
+      op.density_kg_m3 = kRho;
+      p.response = rotor::solve_response(model, op, p.full.controls, ro, ws);
+      if (p.fh.converged) g_fh = p.fh.controls, a_fh = p.fh.alpha_shaft_rad;
+      if (p.full.converged) g_full = p.full.controls, a_full = p.full.alpha_shaft_rad;
+      out.push_back(std::move(p));
+    }
+    std::printf(
+        "  mu   | first harmonic: th0 th1c th1s alpha | full (17 flap harmonics) | "
+        "full (1 flap harmonic) [deg] | evaluations\n");
+    for (const TrimPoint& p : out) {
+      std::printf("  %.2f |", p.mu);
+      for (const TrimResult* t : {&p.fh, &p.full, &p.full1}) {
+        std::printf(" %6.3f %6.3f %6.3f %6.3f |", t->controls.theta0_rad * kDeg,
+                    t->controls.theta1c_rad * kDeg, t->controls.theta1s_rad * kDeg,
+                    t->alpha_shaft_rad * kDeg);
+      }
+      std::printf(" %d %d %d\n", p.fh.evaluations, p.full.evaluations, p.full1.evaluations);
+    }
+    return out;
+  }();
+  return sweep;
+}
+
+// Largest control difference (θ0, θ1c, θ1s) and shaft-angle difference between the trims [deg].
+double control_difference_deg(const TrimPoint& p) {
+  const rotor::Controls& a = p.fh.controls;
+  const rotor::Controls& b = p.full.controls;
+  return kDeg *
+         std::max({std::abs(a.theta0_rad - b.theta0_rad), std::abs(a.theta1c_rad - b.theta1c_rad),
+                   std::abs(a.theta1s_rad - b.theta1s_rad)});
+}
+
+// Seed 004 Fig. 5 (L322, L343; notes §3.1) over μ = 0–0.35: θ0 falls then rises (interior
+// minimum), the fuselage attitude α grows monotonically, θ1c and θ1s grow in magnitude.
+// Hover (notes §1.4 [DERIVED]): θ0 = 6C_T/(σa) + (3/2)√(C_T/2) = 0.0906 rad for the
+// first-harmonic rotor; the full model (tip at U = ΩR, exact angles) within 0.1° of it.
+void expect_figure5_trends(const std::vector<TrimPoint>& sweep, bool full) {
+  std::vector<double> th0, th1c, th1s, alpha;
+  for (const TrimPoint& p : sweep) {
+    const TrimResult& t = full ? p.full : p.fh;
+    ASSERT_TRUE(t.converged) << "mu = " << p.mu << ": " << t.message;
+    th0.push_back(t.controls.theta0_rad);
+    th1c.push_back(t.controls.theta1c_rad);
+    th1s.push_back(t.controls.theta1s_rad);
+    alpha.push_back(t.alpha_shaft_rad);
+  }
+  const double hover = 6.0 * 0.0032 / (0.1 * 2.0 * kPi) + 1.5 * std::sqrt(0.0016);
+  EXPECT_NEAR(th0[0], hover, full ? 0.1 / kDeg : 1e-8);
+  const auto imin = std::min_element(th0.begin(), th0.end()) - th0.begin();
+  EXPECT_GT(imin, 0);
+  EXPECT_LT(imin, static_cast<long>(th0.size()) - 1);
+  for (std::size_t i = 1; i < th0.size(); ++i) {
+    EXPECT_GT(alpha[i], alpha[i - 1]) << "mu = " << sweep[i].mu;
+    EXPECT_GT(std::abs(th1c[i]), std::abs(th1c[i - 1])) << "mu = " << sweep[i].mu;
+    EXPECT_GT(std::abs(th1s[i]), std::abs(th1s[i - 1])) << "mu = " << sweep[i].mu;
+  }
+  // Forward flight: forward cyclic (θ1s < 0) against the advancing-side lift, lateral cyclic
+  // θ1c > 0 against the coning-induced longitudinal asymmetry (Johnson ch. 5 signs).
+  EXPECT_LT(th1s.back(), 0.0);
+  EXPECT_GT(th1c.back(), 0.0);
+}
+
+TEST(TrimRotorSeed004, Figure5TrendsFirstHarmonic) {
+  expect_figure5_trends(seed004_sweep(), false);
+}
+
+TEST(TrimRotorSeed004, Figure5TrendsFullModel) {
+  expect_figure5_trends(seed004_sweep(), true);
+}
+
+// Physical bound on the free-flight shaft angle at μ = 0.3. The aft force balance (seed 004
+// Eq. 7) gives tan α_s = (D + H)/W with D/W = ½ μ² (f/R²)/(π C_W) = 0.166 (atan = 9.4°). The
+// rotor H-force of a trimmed rotor is a small part of D: its profile part is σ c_d0 μ/4
+// (Johnson ch. 5; 3σ c_d0 μ/8 with the radial drag) = 0.11–0.17 D, and the flapping-tilt part
+// is held small by the pitch-moment balance (seed 004 Eq. 8). With |H| < D/2, α_s lies in
+// [atan(D/2W), atan(3D/2W)] = [4.7°, 14.0°]. (Measured, docs/theory/trim.md: 12.0° first
+// harmonic, 9.0° with the corrected reverse-flow lift — reverse-flow lift at λ ≈ 0.06 makes
+// H slightly negative, so α_s > atan(D/W) is not a law of this model.) Linear reverse-flow
+// lift that does not reverse with U_T (α near ±180° in c_l = a α) gives 26°.
+TEST(TrimRotorSeed004, ShaftAngleBoundAtMu03) {
+  const auto& sweep = seed004_sweep();
+  const TrimPoint& p = sweep[6];
+  ASSERT_NEAR(p.mu, 0.3, 1e-12);
+  const double d_over_w = 0.5 * 0.09 * 0.037 / (kPi * 0.0032);
+  ASSERT_NEAR(std::atan(d_over_w) * kDeg, 9.4, 0.05);
+  const double W = 0.0032 * kRho * kPi * kR004 * kR004 * kTip004 * kTip004;
+  for (const TrimResult* t : {&p.fh, &p.full}) {
+    ASSERT_TRUE(t->converged) << t->message;
+    EXPECT_GT(t->alpha_shaft_rad, std::atan(0.5 * d_over_w)) << t->method;
+    EXPECT_LT(t->alpha_shaft_rad, std::atan(1.5 * d_over_w)) << t->method;
+    EXPECT_LT(std::abs(t->rotor.hub_mean.Fx_N), 0.5 * d_over_w * W) << t->method;
+    // Shaft force balance T = W cos α + D sin α (seed 004 Eq. 6).
+    EXPECT_NEAR(t->rotor.thrust_N /
+                    (W * (std::cos(t->alpha_shaft_rad) + d_over_w * std::sin(t->alpha_shaft_rad))),
+                1.0, 1e-6);
+  }
+}
+
+// The reverse-flow lift of AeroOptions::linear_lift must be thin-airfoil lift: with the flow
+// from the trailing edge the section acts as a plate at α ∓ π, so that the lift reverses with
+// U_T (Johnson, Helicopter Theory §5.2). The LinearAirfoil (no stall, no compressibility, c_d =
+// C_d0) does the same through the airfoil path (docs/theory/airfoil.md, "Linear airfoil"), so
+// the two rotors must agree at μ = 0.3 (reverse-flow circle of diameter 0.3R) up to where they
+// decide that the flow is reversed: U_T < 0 (rotor linear lift) or |α| > 90° (LinearAirfoil).
+// Those differ only in the thin band where |U_P| ≳ |U_T|, whose loads are bounded by
+// ½ρcU_P²·aπ/2 over a band a few hundredths of R wide at λ ≈ 0.06: a thrust change below 1e-3
+// of the thrust and an H-force change below 1e-2 of it. Lift that does not reverse (c_l = a α
+// with α near ±180°) changes the thrust by about 50 % here.
+TEST(TrimRotorSeed004, LinearLiftReverseFlowMatchesLinearAirfoil) {
+  rotor::RotorSpec lin = seed004_rotor_spec();
+  rotor::RotorSpec af = lin;
+  af.aero.linear_lift = false;
+  const rotor::RotorModel m_lin(lin), m_af(af);
+  rotor::Workspace w_lin(m_lin), w_af(m_af);
+  rotor::OperatingPoint op;
+  op.airspeed_m_s = 0.3 * kTip004;
+  op.alpha_shaft_rad = 9.0 / kDeg;
+  op.density_kg_m3 = kRho;
+  const rotor::Controls c{7.1 / kDeg, 1.1 / kDeg, -3.3 / kDeg};
+  const rotor::RotorEvaluation a = rotor::evaluate(m_lin, op, c, {}, w_lin);
+  const rotor::RotorEvaluation b = rotor::evaluate(m_af, op, c, {}, w_af);
+  ASSERT_TRUE(a.converged && b.converged);
+  EXPECT_NEAR(a.thrust_N / b.thrust_N, 1.0, 1e-3);
+  EXPECT_NEAR(a.hub_mean.Fx_N, b.hub_mean.Fx_N, 1e-2 * b.thrust_N);
+  EXPECT_NEAR(a.beta1c_rad, b.beta1c_rad, 1e-3);
+  EXPECT_NEAR(a.beta1s_rad, b.beta1s_rad, 1e-3);
+}
+
+// Seed 004 conclusion 2 (L412–413; Fig. 6, L347, L370; notes §3.2): a first-harmonic flap
+// response in trim is a very good approximation for μ ≤ 0.2, higher flap harmonics are needed
+// at higher μ. Compared: the first-harmonic analytic trim against the full model (harmonic
+// balance with 17 flap harmonics, exact angles, reverse and radial flow). Thresholds
+// (docs/theory/trim.md, from the measured sweep and the scaling of the neglected terms, which
+// grow like μ² and faster): for μ ≤ 0.2 every control within 0.15°, α_s within 0.25°, the
+// trimmed flap β(ψ) of the two within 0.3° at every azimuth, and the n ≥ 2 flap content of the
+// full response below 0.15° — differences below what the seed's plots resolve. At μ = 0.3 a
+// visible difference: some control and the flap response differ by more than 0.5°, and the
+// n ≥ 2 flap content exceeds 0.25°.
+TEST(TrimRotorSeed004, FirstHarmonicAgreesBelowMu02DiffersAt03) {
+  const auto& sweep = seed004_sweep();
+  std::vector<double> flap_diff_deg(sweep.size(), 0.0), higher_deg(sweep.size(), 0.0);
+  for (std::size_t k = 0; k < sweep.size(); ++k) {
+    const TrimPoint& p = sweep[k];
+    ASSERT_TRUE(p.fh.converged && p.full.converged) << "mu = " << p.mu;
+    ASSERT_TRUE(p.response.converged);
+    const rotor::RotorEvaluation& e = p.fh.rotor;
+    const rotor::RotorResponse& r = p.response;
+    double d = 0.0, hh = 0.0;
+    for (std::size_t j = 0; j < r.psi_rad.size(); ++j) {
+      const double cp = std::cos(r.psi_rad[j]), sp = std::sin(r.psi_rad[j]);
+      const double beta = r.dof_rad[0][j];
+      d = std::max(d, std::abs(beta - (e.beta0_rad + e.beta1c_rad * cp + e.beta1s_rad * sp)));
+      hh = std::max(hh, std::abs(beta - (r.beta0_rad + r.beta1c_rad * cp + r.beta1s_rad * sp)));
+    }
+    flap_diff_deg[k] = d * kDeg;
+    higher_deg[k] = hh * kDeg;
+    const double dalpha = std::abs(p.fh.alpha_shaft_rad - p.full.alpha_shaft_rad) * kDeg;
+    std::printf(
+        "  mu %.2f: control diff %.3f deg, alpha diff %.3f deg, flap diff %.3f deg, "
+        "n>=2 flap %.3f deg\n",
+        p.mu, control_difference_deg(p), dalpha, flap_diff_deg[k], higher_deg[k]);
+    if (p.mu <= 0.2 + 1e-12) {
+      EXPECT_LT(control_difference_deg(p), 0.15) << "mu = " << p.mu;
+      EXPECT_LT(dalpha, 0.25) << "mu = " << p.mu;
+      EXPECT_LT(flap_diff_deg[k], 0.3) << "mu = " << p.mu;
+      EXPECT_LT(higher_deg[k], 0.15) << "mu = " << p.mu;
+    }
+  }
+  ASSERT_NEAR(sweep[6].mu, 0.3, 1e-12);
+  EXPECT_GT(control_difference_deg(sweep[6]), 0.5);
+  EXPECT_GT(flap_diff_deg[6], 0.5);
+  EXPECT_GT(higher_deg[6], 0.25);
+}
+
+// The higher flap harmonics alone (full aerodynamics, 1 against 17 flap harmonics in the
+// harmonic balance) move the trim little: below 0.05° for μ ≤ 0.2 and below 0.2° at μ = 0.3
+// (their effect on the mean and first-harmonic loads is second order in the n ≥ 2 flap
+// amplitude, itself under 0.35° here); the trim difference of the test above comes mostly
+// from the aerodynamics the first-harmonic model drops (exact angles, reverse flow).
+TEST(TrimRotorSeed004, HigherFlapHarmonicsMoveTheTrimLittle) {
+  for (const TrimPoint& p : seed004_sweep()) {
+    ASSERT_TRUE(p.full1.converged) << "mu = " << p.mu;
+    const double d =
+        kDeg * std::max({std::abs(p.full1.controls.theta0_rad - p.full.controls.theta0_rad),
+                         std::abs(p.full1.controls.theta1c_rad - p.full.controls.theta1c_rad),
+                         std::abs(p.full1.controls.theta1s_rad - p.full.controls.theta1s_rad)});
+    if (p.mu <= 0.2 + 1e-12) {
+      EXPECT_LT(d, 0.05) << "mu = " << p.mu;
+    }
+    if (p.mu <= 0.3 + 1e-12) {
+      EXPECT_LT(d, 0.2) << "mu = " << p.mu;
+    }
+  }
+}
+
+// ---- seed 001 hsh helicopter at 150 kt (seed 001 §2, L319–349; examples/hsh/150kt.yaml) ---
+constexpr double kFt = 0.3048, kIn = 0.0254, kLbf = 4.4482216152605;
+
+airfoil::AirfoilPtr naca0012_table() {
+  return std::make_shared<airfoil::TableAirfoil>(airfoil::read_airfoil_table_file(
+      std::string(ROTORDYN_SOURCE_DIR) + "/data/airfoils/naca0012.c81"));
+}
+
+// R = 28 ft, 222 rpm, e = 12.625 in, σ = 0.086, −4° linear twist, 5 blades, NACA 0012 table,
+// uniform 0.5 lb/in, flap DOF, uniform momentum inflow, 24 × 36 stations
+// (examples/hsh/aircraft.yaml).
+rotor::RotorSpec hsh_rotor_spec() {
+  rotor::RotorSpec s;
+  s.num_blades = 5;
+  s.radius_m = 28.0 * kFt;
+  s.rotor_speed_rad_s = 222.0 * 2.0 * kPi / 60.0;
+  s.chord_root_m = 0.086 * kPi * s.radius_m / 5.0;
+  s.linear_twist_rad = -4.0 / kDeg;
+  s.airfoils = airfoil::SpanwiseAirfoils(naca0012_table());
+  s.hinge_offset_m = 12.625 * kIn;
+  s.mass_input = rotor::MassInput::kMassPerLength;
+  s.mass_per_length_kg_m = 0.5 * 0.45359237 / kIn;
+  s.blade_model = rotor::BladeModel::kRigidFlap;
+  s.inflow_model = rotor::InflowModel::kUniformMomentum;
+  s.aero.radial_stations = 24;
+  s.aero.azimuth_steps = 36;
+  return s;
+}
+
+rotor::OperatingPoint hsh_150kt() {
+  rotor::OperatingPoint op;
+  op.airspeed_m_s = 150.0 * 1852.0 / 3600.0;
+  op.alpha_shaft_rad = 4.585 / kDeg;  // α_T of seed 001 Eq. 1
+  op.density_kg_m3 = kRho;
+  op.speed_of_sound_m_s = 340.294;
+  return op;
+}
+
+// Seed 001 Eq. 5: sin β0 = (T/b) r̄_T / (Ω² ∫ (e + r̄) r̄ dm) = (T/b) r̄_T / (Ω² (e S_b + I_b)),
+// with the thrust at 0.7R (r̄_T = 0.7R − e), as src/rotordyn/app/analysis.cpp.
+double seed001_coning_rad(const rotor::RotorModel& model, double thrust_N) {
+  const rotor::RotorSpec& r = model.spec();
+  const double e = r.hinge_offset_m, omega = r.rotor_speed_rad_s;
+  const blade::HingeInertia& I = model.hinge_inertia();
+  const double sin_beta0 = (thrust_N / r.num_blades) * (0.7 * r.radius_m - e) /
+                           (omega * omega * (e * I.first_moment_kg_m + I.flap_inertia_kg_m2));
+  return std::asin(std::clamp(sin_beta0, -0.5, 0.5));
+}
+
+// The seed 001 problem as src/rotordyn/app/analysis.cpp builds it: constant Wheatley inflow at
+// the target thrust (seed 001 Eq. 4), coning from the thrust at 0.7R (Eq. 5), α_T = shaft.
+Seed001Problem hsh_seed001_problem(const rotor::RotorModel& model, const rotor::OperatingPoint& op,
+                                   double thrust_N) {
+  const rotor::RotorSpec& r = model.spec();
+  const double R = r.radius_m, e = r.hinge_offset_m, omega = r.rotor_speed_rad_s;
+  const double tip = R * omega;
+  const double CT = thrust_N / (op.density_kg_m3 * kPi * R * R * tip * tip);
+  const double mu = op.airspeed_m_s * std::cos(op.alpha_shaft_rad) / tip;
+  const double lambda_c = op.airspeed_m_s * std::sin(op.alpha_shaft_rad) / tip;
+  const double v_i = inflow::uniform_momentum(CT, mu, lambda_c).lambda_i * tip;
+  const double arm = 0.7 * R - e;
+  Seed001Blade b;
+  b.radius_m = R;
+  b.hinge_offset_m = e;
+  b.chord_m = r.chord_root_m;
+  b.linear_twist_rad = r.linear_twist_rad;
+  b.reference_r_over_R = 0.75;
+  b.airfoil = r.airfoils.stations().front().airfoil;
+  b.omega_rad_s = omega;
+  b.airspeed_m_s = op.airspeed_m_s;
+  b.alpha_tpp_rad = op.alpha_shaft_rad;
+  b.induced_velocity_m_s = v_i;
+  b.coning_rad = seed001_coning_rad(model, thrust_N);
+  b.density_kg_m3 = op.density_kg_m3;
+  b.speed_of_sound_m_s = op.speed_of_sound_m_s;
+  Seed001Problem p;
+  p.loads = b.function();
+  p.num_blades = r.num_blades;
+  p.thrust_arm_m = arm;
+  p.azimuths = 36;
+  return p;
+}
+
+// Seed 001 150-kt case (seed 001 Eqs 1–2: α_T = 4.585°, T = 13 644 lb) trimmed to that thrust
+// and zero first-harmonic flapping with the seed's thrust-moment method (Eqs 14–19) and with
+// Newton–Broyden on the rotor model. Both must converge to 13 644 lb within 0.5 % (the tolerance
+// of the issue's seed 001 checks), each in its own blade model. The blade models differ: seed
+// 001 fixes the coning at the Eq. 5 estimate, holds v_i constant and has no flap dynamics; the
+// rotor model solves the flap response (its coning comes out larger) and its inflow follows its
+// thrust. With zero first-harmonic flapping about an articulated hinge the first-harmonic
+// aerodynamic hinge moment vanishes in both, so the controls differ by what the coning and
+// thrust differences move them: θ1c ≈ (4/3) μ β0/(1 + μ²/2) (Johnson ch. 5) changes by
+// (4/3) μ Δβ0, and a few per cent of thrust moves θ0 by ~0.1°. Bounds: θ0 within 0.4°, cyclic
+// within twice the first-order estimate 2 ((4/3) μ |Δβ0| + 0.1°); the rotor-model thrust at the
+// seed 001 controls within 5 % of the target (measured values in docs/theory/trim.md).
+TEST(TrimRotorSeed001, Hsh150ktBothMethodsAgree) {
+  const rotor::RotorModel model(hsh_rotor_spec());
+  rotor::Workspace ws(model);
+  const rotor::ResponseOptions ro;
+  const RotorEvaluator eval = [&](const rotor::OperatingPoint& o, const rotor::Controls& u) {
+    return rotor::evaluate(model, o, u, ro, ws);
+  };
+  const rotor::OperatingPoint op = hsh_150kt();
+  const double thrust_N = 13644.0 * kLbf;
+  const double tip = model.tip_speed_m_s();
+  WindTunnelTrimSpec w;
+  w.operating_point = op;
+  w.radius_m = model.radius_m();
+  w.tip_speed_m_s = tip;
+  w.thrust_target = ThrustTarget::kCT;
+  w.thrust_value = thrust_N / (kRho * model.disk_area_m2() * tip * tip);
+  w.solidity = model.solidity();
+  w.moment_target = MomentTarget::kZeroFlapping;
+  w.initial = {10.0 / kDeg, 0.0, -8.0 / kDeg};
+  w.seed001 = hsh_seed001_problem(model, op, thrust_N);
+
+  TrimOptions s_opt;
+  s_opt.method = "seed001-thrust-moment";
+  const TrimResult s = trim_wind_tunnel(eval, w, s_opt);
+  const TrimResult n = trim_wind_tunnel(eval, w, {});
+  ASSERT_TRUE(s.converged) << s.message;
+  ASSERT_TRUE(n.converged) << n.message;
+  EXPECT_EQ(s.method, "seed001-thrust-moment");
+  EXPECT_EQ(n.method, "newton-broyden");
+  std::printf(
+      "  hsh 150 kt  seed001: th0 %.3f th1c %.3f th1s %.3f deg, T %.1f lb, beta0 %.3f "
+      "beta1c %.3f beta1s %.3f deg (%d evals)\n",
+      s.controls.theta0_rad * kDeg, s.controls.theta1c_rad * kDeg, s.controls.theta1s_rad * kDeg,
+      s.rotor.thrust_N / kLbf, s.rotor.beta0_rad * kDeg, s.rotor.beta1c_rad * kDeg,
+      s.rotor.beta1s_rad * kDeg, s.evaluations);
+  std::printf(
+      "  hsh 150 kt  newton : th0 %.3f th1c %.3f th1s %.3f deg, T %.1f lb, beta0 %.3f "
+      "beta1c %.3f beta1s %.3f deg (%d evals), seed coning %.3f deg\n",
+      n.controls.theta0_rad * kDeg, n.controls.theta1c_rad * kDeg, n.controls.theta1s_rad * kDeg,
+      n.rotor.thrust_N / kLbf, n.rotor.beta0_rad * kDeg, n.rotor.beta1c_rad * kDeg,
+      n.rotor.beta1s_rad * kDeg, n.evaluations, seed001_coning_rad(model, thrust_N) * kDeg);
+  // Seed 001 method: its own thrust b·T̄ on target (residual "thrust", scaled by the target).
+  const auto thrust_res = std::find_if(s.residuals.begin(), s.residuals.end(),
+                                       [](const NamedResidual& r) { return r.name == "thrust"; });
+  ASSERT_NE(thrust_res, s.residuals.end());
+  EXPECT_LT(std::abs(thrust_res->scaled), 0.005);
+  EXPECT_NEAR(n.rotor.thrust_N / thrust_N, 1.0, 0.005);
+  EXPECT_NEAR(s.rotor.thrust_N / thrust_N, 1.0, 0.05);
+  // Newton–Broyden zeroes the rotor model's own flapping.
+  EXPECT_LT(std::abs(n.rotor.beta1c_rad), 1e-7);
+  EXPECT_LT(std::abs(n.rotor.beta1s_rad), 1e-7);
+  const double seed_coning_rad = seed001_coning_rad(model, thrust_N);
+  const double mu = n.rotor.mu;
+  const double cyclic_bound_deg =
+      2.0 * (4.0 / 3.0 * mu * std::abs(n.rotor.beta0_rad - seed_coning_rad) * kDeg + 0.1);
+  EXPECT_NEAR(s.controls.theta0_rad * kDeg, n.controls.theta0_rad * kDeg, 0.4);
+  EXPECT_NEAR(s.controls.theta1c_rad * kDeg, n.controls.theta1c_rad * kDeg, cyclic_bound_deg);
+  EXPECT_NEAR(s.controls.theta1s_rad * kDeg, n.controls.theta1s_rad * kDeg, cyclic_bound_deg);
+  std::printf("  hsh 150 kt: mu %.4f, coning difference %.3f deg, cyclic bound %.3f deg\n", mu,
+              (n.rotor.beta0_rad - seed_coning_rad) * kDeg, cyclic_bound_deg);
+  // Forward flight with the tip-path plane at α_T: forward cyclic θ1s < 0 and the flapping the
+  // seed 001 controls leave in the rotor model is small (both below 1°).
+  EXPECT_LT(n.controls.theta1s_rad, 0.0);
+  EXPECT_LT(std::abs(s.rotor.beta1c_rad) * kDeg, 1.0);
+  EXPECT_LT(std::abs(s.rotor.beta1s_rad) * kDeg, 1.0);
+}
+
+// A wind-tunnel trim far beyond stall (issue 3, "Bad input and failure"): the hsh rotor with
+// the NACA 0012 table at 150 kt asked for C_T/σ = 0.3 — the section c_l max of about 1.3–1.5
+// bounds C_T/σ near c_l,max/6 ≈ 0.25 even in hover, less at μ = 0.36. The trim must end with
+// converged = false, finite controls and residuals, and name CT_over_sigma as unconverged.
+TEST(TrimRotorFailure, BeyondStallDoesNotConverge) {
+  const rotor::RotorModel model(hsh_rotor_spec());
+  rotor::Workspace ws(model);
+  rotor::ResponseOptions ro;
+  const RotorEvaluator eval = [&](const rotor::OperatingPoint& o, const rotor::Controls& u) {
+    return rotor::evaluate(model, o, u, ro, ws);
+  };
+  WindTunnelTrimSpec w;
+  w.operating_point = hsh_150kt();
+  w.radius_m = model.radius_m();
+  w.tip_speed_m_s = model.tip_speed_m_s();
+  w.thrust_target = ThrustTarget::kCTOverSigma;
+  w.thrust_value = 0.3;
+  w.solidity = model.solidity();
+  w.initial = {10.0 / kDeg, 0.0, -8.0 / kDeg};
+  TrimOptions opt;
+  opt.max_iterations = 15;
+  const TrimResult t = trim_wind_tunnel(eval, w, opt);
+  EXPECT_FALSE(t.converged);
+  EXPECT_TRUE(std::isfinite(t.controls.theta0_rad));
+  EXPECT_TRUE(std::isfinite(t.controls.theta1c_rad));
+  EXPECT_TRUE(std::isfinite(t.controls.theta1s_rad));
+  EXPECT_TRUE(std::isfinite(t.residual_norm));
+  for (const NamedResidual& r : t.residuals) EXPECT_TRUE(std::isfinite(r.value)) << r.name;
+  const std::vector<std::string> bad = t.unconverged();
+  EXPECT_NE(std::find(bad.begin(), bad.end(), "CT_over_sigma"), bad.end());
+  EXPECT_NE(t.message.find("CT_over_sigma"), std::string::npos) << t.message;
+  // The best iterate falls well short of the target.
+  EXPECT_LT(t.rotor.CT / model.solidity(), 0.25);
+  std::printf("  beyond stall: best C_T/sigma %.4f at th0 %.2f deg after %d evals; %s\n",
+              t.rotor.CT / model.solidity(), t.controls.theta0_rad * kDeg, t.evaluations,
+              t.message.c_str());
+}
+
+}  // namespace
+}  // namespace rotordyn::trim
