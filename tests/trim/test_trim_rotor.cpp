@@ -363,51 +363,6 @@ rotor::OperatingPoint hsh_150kt() {
   return op;
 }
 
-// Seed 001 Eq. 5: sin β0 = (T/b) r̄_T / (Ω² ∫ (e + r̄) r̄ dm) = (T/b) r̄_T / (Ω² (e S_b + I_b)),
-// with the thrust at 0.7R (r̄_T = 0.7R − e), as src/rotordyn/app/analysis.cpp.
-double seed001_coning_rad(const rotor::RotorModel& model, double thrust_N) {
-  const rotor::RotorSpec& r = model.spec();
-  const double e = r.hinge_offset_m, omega = r.rotor_speed_rad_s;
-  const blade::HingeInertia& I = model.hinge_inertia();
-  const double sin_beta0 = (thrust_N / r.num_blades) * (0.7 * r.radius_m - e) /
-                           (omega * omega * (e * I.first_moment_kg_m + I.flap_inertia_kg_m2));
-  return std::asin(std::clamp(sin_beta0, -0.5, 0.5));
-}
-
-// The seed 001 problem as src/rotordyn/app/analysis.cpp builds it: constant Wheatley inflow at
-// the target thrust (seed 001 Eq. 4), coning from the thrust at 0.7R (Eq. 5), α_T = shaft.
-Seed001Problem hsh_seed001_problem(const rotor::RotorModel& model, const rotor::OperatingPoint& op,
-                                   double thrust_N) {
-  const rotor::RotorSpec& r = model.spec();
-  const double R = r.radius_m, e = r.hinge_offset_m, omega = r.rotor_speed_rad_s;
-  const double tip = R * omega;
-  const double CT = thrust_N / (op.density_kg_m3 * kPi * R * R * tip * tip);
-  const double mu = op.airspeed_m_s * std::cos(op.alpha_shaft_rad) / tip;
-  const double lambda_c = op.airspeed_m_s * std::sin(op.alpha_shaft_rad) / tip;
-  const double v_i = inflow::uniform_momentum(CT, mu, lambda_c).lambda_i * tip;
-  const double arm = 0.7 * R - e;
-  Seed001Blade b;
-  b.radius_m = R;
-  b.hinge_offset_m = e;
-  b.chord_m = r.chord_root_m;
-  b.linear_twist_rad = r.linear_twist_rad;
-  b.reference_r_over_R = 0.75;
-  b.airfoil = r.airfoils.stations().front().airfoil;
-  b.omega_rad_s = omega;
-  b.airspeed_m_s = op.airspeed_m_s;
-  b.alpha_tpp_rad = op.alpha_shaft_rad;
-  b.induced_velocity_m_s = v_i;
-  b.coning_rad = seed001_coning_rad(model, thrust_N);
-  b.density_kg_m3 = op.density_kg_m3;
-  b.speed_of_sound_m_s = op.speed_of_sound_m_s;
-  Seed001Problem p;
-  p.loads = b.function();
-  p.num_blades = r.num_blades;
-  p.thrust_arm_m = arm;
-  p.azimuths = 36;
-  return p;
-}
-
 // Seed 001 150-kt case (seed 001 Eqs 1–2: α_T = 4.585°, T = 13 644 lb) trimmed to that thrust
 // and zero first-harmonic flapping with the seed's thrust-moment method (Eqs 14–19) and with
 // Newton–Broyden on the rotor model. Both must converge to 13 644 lb within 0.5 % (the tolerance
@@ -439,7 +394,7 @@ TEST(TrimRotorSeed001, Hsh150ktBothMethodsAgree) {
   w.solidity = model.solidity();
   w.moment_target = MomentTarget::kZeroFlapping;
   w.initial = {10.0 / kDeg, 0.0, -8.0 / kDeg};
-  w.seed001 = hsh_seed001_problem(model, op, thrust_N);
+  w.seed001 = seed001_problem(model, op, thrust_N);
 
   TrimOptions s_opt;
   s_opt.method = "seed001-thrust-moment";

@@ -7,7 +7,6 @@
 
 #include <fmt/format.h>
 
-#include "rotordyn/inflow/inflow.hpp"
 #include "rotordyn/trim/seed001.hpp"
 
 namespace rotordyn::app {
@@ -30,52 +29,6 @@ rotor::OperatingPoint operating_point(const spec::CaseSpec& s) {
   op.density_kg_m3 = s.atmosphere.density_kg_m3;
   op.speed_of_sound_m_s = s.atmosphere.speed_of_sound_m_s;
   return op;
-}
-
-// Seed 001 thrust-moment method inputs (seed 001 Eqs 3–5): constant inflow from Wheatley's
-// equation at the target thrust, coning from the thrust at 0.7R (Eq. 5), α_T = shaft angle.
-trim::Seed001Problem seed001_problem(const spec::CaseSpec& s, const rotor::RotorModel& model,
-                                     const rotor::OperatingPoint& op, double thrust_target_N) {
-  const rotor::RotorSpec& r = s.rotor;
-  if (r.airfoils.stations().size() != 1 || !r.chord_table.empty() || !r.twist_table.empty() ||
-      r.taper_ratio != 1.0) {
-    throw InputError(
-        {"", 0, 0, "trim.method"},
-        "method 'seed001-thrust-moment' models a rectangular blade with linear twist "
-        "and one airfoil (seed 001); this rotor has tables, taper or several airfoils");
-  }
-  const double R = r.radius_m, e = r.hinge_offset_m, omega = r.rotor_speed_rad_s;
-  const double tip = R * omega, area = kPi * R * R;
-  const double CT = thrust_target_N / (op.density_kg_m3 * area * tip * tip);
-  const double mu = op.airspeed_m_s * std::cos(op.alpha_shaft_rad) / tip;
-  const double lambda_c = op.airspeed_m_s * std::sin(op.alpha_shaft_rad) / tip;
-  const inflow::MomentumInflow in = inflow::uniform_momentum(CT, mu, lambda_c);
-  const double v_i = in.lambda_i * tip;  // seed 001 Eq. 4
-  const double arm = 0.7 * R - e;        // thrust at 0.7R (seed 001 L462–487)
-  const blade::HingeInertia& I = model.hinge_inertia();
-  // seed 001 Eq. 5: sin β0 = (T/b) r̄_T / (Ω² ∫ (e + r̄) r̄ dm) = (T/b) r̄_T / (Ω² (e S_b + I_b))
-  const double sin_beta0 = (thrust_target_N / r.num_blades) * arm /
-                           (omega * omega * (e * I.first_moment_kg_m + I.flap_inertia_kg_m2));
-  trim::Seed001Blade b;
-  b.radius_m = R;
-  b.hinge_offset_m = e;
-  b.chord_m = r.chord_root_m;
-  b.linear_twist_rad = r.linear_twist_rad;
-  b.reference_r_over_R = 0.75;
-  b.airfoil = r.airfoils.stations().front().airfoil;
-  b.omega_rad_s = omega;
-  b.airspeed_m_s = op.airspeed_m_s;
-  b.alpha_tpp_rad = op.alpha_shaft_rad;
-  b.induced_velocity_m_s = v_i;
-  b.coning_rad = std::asin(std::clamp(sin_beta0, -0.5, 0.5));
-  b.density_kg_m3 = op.density_kg_m3;
-  b.speed_of_sound_m_s = op.speed_of_sound_m_s;
-  trim::Seed001Problem p;
-  p.loads = b.function();
-  p.num_blades = r.num_blades;
-  p.thrust_arm_m = arm;
-  p.azimuths = 36;
-  return p;
 }
 
 nlohmann::json loads_json(const rotor::HubLoads& h) {
@@ -142,7 +95,7 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
                               : s.trim.thrust_value * model.solidity();
         const double thrust_N =
             CT * out.operating_point.density_kg_m3 * model.disk_area_m2() * tip * tip;
-        w.seed001 = seed001_problem(s, model, out.operating_point, thrust_N);
+        w.seed001 = trim::seed001_problem(model, out.operating_point, thrust_N);
       }
       out.trim = trim::trim_wind_tunnel(evaluator, w, s.trim.options);
     } else {

@@ -3,11 +3,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
 #include "rotordyn/core/error.hpp"
+#include "rotordyn/inflow/inflow.hpp"
 
 namespace rotordyn::trim {
 
@@ -186,6 +188,54 @@ TrimResult trim_thrust_moment_seed001(const Seed001Problem& p, double thrust_tar
   res.converged = best_norm <= options.tolerance;
   if (res.converged) res.message = "converged";
   return res;
+}
+
+double seed001_coning_rad(const rotor::RotorModel& model, double thrust_N) {
+  const rotor::RotorSpec& r = model.spec();
+  const double e = r.hinge_offset_m, omega = r.rotor_speed_rad_s;
+  const blade::HingeInertia& I = model.hinge_inertia();
+  // seed 001 Eq. 5 with r̄_T = 0.7R − e
+  const double sin_beta0 = (thrust_N / r.num_blades) * (0.7 * r.radius_m - e) /
+                           (omega * omega * (e * I.first_moment_kg_m + I.flap_inertia_kg_m2));
+  return std::asin(std::clamp(sin_beta0, -0.5, 0.5));
+}
+
+Seed001Problem seed001_problem(const rotor::RotorModel& model, const rotor::OperatingPoint& op,
+                               double thrust_N) {
+  const rotor::RotorSpec& r = model.spec();
+  if (r.airfoils.stations().size() != 1 || !r.chord_table.empty() || !r.twist_table.empty() ||
+      r.taper_ratio != 1.0) {
+    throw InputError(
+        {"", 0, 0, "trim.method"},
+        "method 'seed001-thrust-moment' models a rectangular blade with linear twist "
+        "and one airfoil (seed 001); this rotor has tables, taper or several airfoils");
+  }
+  const double R = r.radius_m, omega = r.rotor_speed_rad_s;
+  const double tip = R * omega;
+  const double CT = thrust_N / (op.density_kg_m3 * std::numbers::pi * R * R * tip * tip);
+  const double mu = op.airspeed_m_s * std::cos(op.alpha_shaft_rad) / tip;
+  const double lambda_c = op.airspeed_m_s * std::sin(op.alpha_shaft_rad) / tip;
+  Seed001Blade b;
+  b.radius_m = R;
+  b.hinge_offset_m = r.hinge_offset_m;
+  b.chord_m = r.chord_root_m;
+  b.linear_twist_rad = r.linear_twist_rad;
+  b.reference_r_over_R = 0.75;  // rotordyn quotes θ0 at 0.75R (seed 001: 0.7R)
+  b.airfoil = r.airfoils.stations().front().airfoil;
+  b.omega_rad_s = omega;
+  b.airspeed_m_s = op.airspeed_m_s;
+  b.alpha_tpp_rad = op.alpha_shaft_rad;
+  // seed 001 Eqs 3–4: v_i from Wheatley's equation at the target thrust
+  b.induced_velocity_m_s = inflow::uniform_momentum(CT, mu, lambda_c).lambda_i * tip;
+  b.coning_rad = seed001_coning_rad(model, thrust_N);
+  b.density_kg_m3 = op.density_kg_m3;
+  b.speed_of_sound_m_s = op.speed_of_sound_m_s;
+  Seed001Problem p;
+  p.loads = b.function();
+  p.num_blades = r.num_blades;
+  p.thrust_arm_m = 0.7 * R - r.hinge_offset_m;  // thrust at 0.7R (seed 001 L462–487)
+  p.azimuths = 36;                              // 10° steps, as the seed
+  return p;
 }
 
 }  // namespace rotordyn::trim

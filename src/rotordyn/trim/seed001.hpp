@@ -4,6 +4,7 @@
 #pragma once
 
 #include "rotordyn/airfoil/airfoil.hpp"
+#include "rotordyn/rotor/rotor.hpp"
 #include "rotordyn/trim/trim.hpp"
 
 namespace rotordyn::trim {
@@ -49,5 +50,16 @@ Seed001StartUp seed001_start_up(double weight_N, double fuselage_lift_N, double 
 /// controls; `rotor` in the result is left default (trim_wind_tunnel fills it).
 TrimResult trim_thrust_moment_seed001(const Seed001Problem& problem, double thrust_target_N,
                                       const rotor::Controls& initial, const TrimOptions& options);
+
+/// Seed 001 Eq. 5 coning estimate for a rotor model: sin β0 = (T/b) r̄_T / (Ω² ∫(e + r̄) r̄ dm)
+/// = (T/b) r̄_T / (Ω² (e S_b + I_b)), with the thrust at 0.7R (r̄_T = 0.7R − e).
+double seed001_coning_rad(const rotor::RotorModel& model, double thrust_N);
+
+/// The seed 001 problem for a rotor model at an operating point (seed 001 Eqs 3–5): constant
+/// Wheatley inflow at the target thrust, coning from Eq. 5, α_T = the shaft angle, 24 elements,
+/// 36 azimuths. Throws InputError unless the blade is rectangular with linear twist and one
+/// airfoil (what the seed models).
+Seed001Problem seed001_problem(const rotor::RotorModel& model, const rotor::OperatingPoint& op,
+                               double thrust_N);
 
 }  // namespace rotordyn::trim
