@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <vector>
 
 #include "rotordyn/airfoil/c81.hpp"
 #include "rotordyn/airfoil/linear_airfoil.hpp"
@@ -65,6 +66,45 @@ void run(benchmark::State& state, bool table, double mu, bool warm) {
   state.counters["converged"] = ok ? 1.0 : 0.0;
 }
 
+// A trim-like call sequence that never repeats a point: a base point, three forward-difference
+// perturbations of 1e-7 rad (one per control, as the trim's Jacobian), then a Newton-like step
+// of 1e-3 … 1e-7 rad to the next base point; five base points, then the cycle starts again.
+// Reported per evaluation.
+void trim_like(benchmark::State& state, bool table, double mu) {
+  const rotor::RotorModel m(spec(table));
+  rotor::Workspace ws(m);
+  rotor::OperatingPoint op;
+  op.airspeed_m_s = mu * m.tip_speed_m_s();
+  op.alpha_shaft_rad = mu > 0 ? 0.05 : 0.0;
+  const rotor::Controls c0{0.14, 0.02, -0.05 * mu / 0.3};
+  std::vector<rotor::Controls> seq;
+  rotor::Controls c = c0;
+  double d = 1e-3;
+  for (int k = 0; k < 5; ++k) {
+    seq.push_back(c);
+    for (int q = 0; q < 3; ++q) {
+      rotor::Controls cp = c;
+      (q == 0 ? cp.theta0_rad : q == 1 ? cp.theta1c_rad : cp.theta1s_rad) += 1e-7;
+      seq.push_back(cp);
+    }
+    c.theta0_rad += d;
+    c.theta1c_rad += 0.5 * d;
+    c.theta1s_rad -= 0.8 * d;
+    d *= 0.1;
+  }
+  rotor::ResponseOptions o;
+  o.tolerance = 1e-9;
+  benchmark::DoNotOptimize(rotor::evaluate(m, op, c0, o, ws));
+  std::size_t k = 1;
+  bool ok = true;
+  for (auto _ : state) {
+    const rotor::RotorEvaluation e = rotor::evaluate(m, op, seq[k++ % seq.size()], o, ws);
+    ok = ok && e.converged;
+    benchmark::DoNotOptimize(e);
+  }
+  state.counters["converged"] = ok ? 1.0 : 0.0;
+}
+
 // The lower bound: one blade-element sweep over 24 × 36 stations.
 void sweep(benchmark::State& state, bool table) {
   const rotor::RotorModel m(spec(table));
@@ -87,6 +127,8 @@ BENCHMARK_CAPTURE(run, mu03_linear_warm, false, 0.3, true)->Unit(benchmark::kMic
 BENCHMARK_CAPTURE(run, hover_table_warm, true, 0.0, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(run, mu03_table_warm, true, 0.3, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(run, mu03_table_cold, true, 0.3, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(trim_like, mu03_table, true, 0.3)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(trim_like, hover_table, true, 0.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(sweep, linear, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(sweep, table, true)->Unit(benchmark::kMicrosecond);
 

@@ -94,6 +94,62 @@ TEST(HarmonicBalance, AgreesWithTimeMarchingOnNonlinearPeriodicSystem) {
   EXPECT_NEAR((c.series.coefficients - a.series.coefficients).cwiseAbs().maxCoeff(), 0.0, 1e-11);
 }
 
+// A sequence of nearby solves sharing one cache (as the rotor's trim evaluations do): the
+// Jacobian refreshed at the converged solution (refresh_jacobian_at_solution) and the cached
+// synthesis/projection matrices give the same solutions as independent full-Newton solves, and
+// the refreshed Jacobian makes the next nearby solve converge in no more iterations than the
+// Jacobian of the first iterate; a change of H rebuilds the cached basis.
+class ForcedDuffingMathieu : public PeriodicSystem {
+ public:
+  double force = 1.0;
+  int state_dimension() const override { return 2; }
+  void derivative(double psi, const Eigen::Ref<const Eigen::VectorXd>& x,
+                  Eigen::Ref<Eigen::VectorXd> xd) const override {
+    xd(0) = x(1);
+    xd(1) = force * std::cos(psi) - 0.3 * x(1) - (1.5 + 0.4 * std::cos(2 * psi)) * x(0) -
+            0.5 * x(0) * x(0) * x(0);
+  }
+};
+
+TEST(HarmonicBalance, CachedJacobianSequenceMatchesIndependentSolves) {
+  ForcedDuffingMathieu d;
+  HarmonicBalanceOptions full;
+  full.harmonics = 12;
+  full.tolerance = 1e-12;
+  HarmonicBalanceOptions reuse = full;
+  reuse.jacobian_reuse_ratio = 0.25;
+  HarmonicBalanceOptions refresh = reuse;
+  refresh.refresh_jacobian_at_solution = true;
+  HarmonicBalanceCache c_reuse, c_refresh;
+  PeriodicSolution w_reuse = solve_harmonic_balance(d, reuse, {}, c_reuse);
+  PeriodicSolution w_refresh = solve_harmonic_balance(d, refresh, {}, c_refresh);
+  ASSERT_TRUE(w_reuse.converged);
+  ASSERT_TRUE(w_refresh.converged);
+  int its_reuse = 0, its_refresh = 0;
+  for (int k = 1; k <= 5; ++k) {
+    d.force = 1.0 + 0.01 * k;
+    const PeriodicSolution ref = solve_harmonic_balance(d, full, {});
+    w_reuse = solve_harmonic_balance(d, reuse, w_reuse.series, c_reuse);
+    w_refresh = solve_harmonic_balance(d, refresh, w_refresh.series, c_refresh);
+    ASSERT_TRUE(ref.converged && w_reuse.converged && w_refresh.converged);
+    EXPECT_LT((w_refresh.series.coefficients - ref.series.coefficients).cwiseAbs().maxCoeff(),
+              1e-11);
+    EXPECT_LT((w_reuse.series.coefficients - ref.series.coefficients).cwiseAbs().maxCoeff(), 1e-11);
+    its_reuse += w_reuse.iterations;
+    its_refresh += w_refresh.iterations;
+  }
+  EXPECT_LE(its_refresh, its_reuse);
+  // Change of H with the same cache: basis and Jacobian rebuilt.
+  HarmonicBalanceOptions h8 = refresh;
+  h8.harmonics = 8;
+  const PeriodicSolution a = solve_harmonic_balance(d, h8, w_refresh.series, c_refresh);
+  HarmonicBalanceOptions h8full = full;
+  h8full.harmonics = 8;
+  const PeriodicSolution b = solve_harmonic_balance(d, h8full, {});
+  ASSERT_TRUE(a.converged && b.converged);
+  EXPECT_LT((a.series.coefficients - b.series.coefficients).cwiseAbs().maxCoeff(), 1e-11);
+}
+
 TEST(FourierSeries, SamplesRoundTrip) {
   Eigen::MatrixXd smp(1, 16);
   for (int j = 0; j < 16; ++j) {

@@ -74,8 +74,9 @@ class SmoothAirfoil final : public airfoil::Airfoil {
 
 // Harmonic balance and RK4 time marching give the same periodic response to 1e-6 (issue 3),
 // full (nonlinear) kinematics and aerodynamics at μ = 0.3 with reverse flow and an offset hinge.
-void check_hb_vs_marching(BladeModel bm) {
+void check_hb_vs_marching(BladeModel bm, bool noncirculatory = false) {
   RotorSpec s = test::seed004_spec(false);
+  s.aero.noncirculatory = noncirculatory;
   s.blade_model = bm;
   s.hinge_offset_m = 0.04 * s.radius_m;
   s.linear_twist_rad = -8.0 * std::numbers::pi / 180.0;
@@ -123,12 +124,63 @@ TEST(RotorPeriodicResponse, HarmonicBalanceEqualsTimeMarchingFlap) {
 TEST(RotorPeriodicResponse, HarmonicBalanceEqualsTimeMarchingFlapLagTorsion) {
   check_hb_vs_marching(BladeModel::kRigidFlapLagTorsion);
 }
+// The same with the noncirculatory (apparent-mass) loads on (AeroOptions::noncirculatory):
+// both solvers see the apparent mass in the mass matrix of the blade equations.
+TEST(RotorPeriodicResponse, HarmonicBalanceEqualsTimeMarchingFlapNoncirculatory) {
+  check_hb_vs_marching(BladeModel::kRigidFlap, true);
+}
+TEST(RotorPeriodicResponse, HarmonicBalanceEqualsTimeMarchingFlapLagTorsionNoncirculatory) {
+  check_hb_vs_marching(BladeModel::kRigidFlapLagTorsion, true);
+}
 
 }  // namespace
 }  // namespace rotordyn::rotor
 
 namespace rotordyn::rotor {
 namespace {
+
+// The warm start with the secant predictor (periodic-response.md, "Warm start and predictor")
+// changes only the starting point of the Newton iteration: a trim-like sequence of controls and
+// shaft angles evaluated with one Workspace (warm, predicted) gives the same results as cold
+// solves with a fresh Workspace each, to the solver tolerance. Full model, C81-like stall is
+// not needed; the linear airfoil with reverse flow, offset hinge and twist.
+TEST(RotorWarmStart, PredictedWarmStartsMatchColdSolves) {
+  RotorSpec s = test::seed004_spec(false);
+  s.hinge_offset_m = 0.04 * s.radius_m;
+  s.linear_twist_rad = -8.0 * std::numbers::pi / 180.0;
+  const RotorModel m(s);
+  Workspace warm(m);
+  ResponseOptions o;
+  o.tolerance = 1e-11;
+  ResponseOptions cold = o;
+  cold.warm_start = false;
+  Controls c{0.13, 0.03, -0.08};
+  double alpha = 0.05;
+  for (int k = 0; k < 12; ++k) {
+    const int q = k % 4;  // base point, then one perturbation per control
+    Controls ck = c;
+    if (q == 1) ck.theta0_rad += 1e-6;
+    if (q == 2) ck.theta1c_rad += 1e-6;
+    if (q == 3) ck.theta1s_rad += 1e-6;
+    const OperatingPoint op = test::flight(m, 0.25, alpha);
+    const RotorEvaluation a = evaluate(m, op, ck, o, warm);
+    Workspace fresh(m);
+    const RotorEvaluation b = evaluate(m, op, ck, cold, fresh);
+    ASSERT_TRUE(a.converged && b.converged) << k;
+    EXPECT_NEAR(a.lambda_i, b.lambda_i, 1e-10) << k;
+    EXPECT_NEAR(a.beta0_rad, b.beta0_rad, 1e-10) << k;
+    EXPECT_NEAR(a.beta1c_rad, b.beta1c_rad, 1e-10) << k;
+    EXPECT_NEAR(a.beta1s_rad, b.beta1s_rad, 1e-10) << k;
+    EXPECT_NEAR(a.CT, b.CT, 1e-9 * b.CT) << k;
+    EXPECT_NEAR(a.power_W, b.power_W, 1e-8 * std::abs(b.power_W)) << k;
+    if (q == 3) {  // next base point: a Newton-like step in controls and shaft angle
+      c.theta0_rad += 2e-3;
+      c.theta1c_rad -= 1e-3;
+      c.theta1s_rad += 1.5e-3;
+      alpha += 4e-3;
+    }
+  }
+}
 
 // Vertical hub motion z_H = Z cos ψ (seed 004 Eq. 15: the blade forcing depends on R̈_H) with
 // negligible air: (R1) becomes I_b (β'' + ν² β) = −S_b z_H'' = S_b Z cos ψ, so

@@ -255,9 +255,11 @@ TEST(RotorInput, NonPhysicalRequestsAreRejected) {
   OperatingPoint op = test::flight(m, 0.1);
   op.airspeed_m_s = -10.0;
   EXPECT_THROW(solve_response(m, op, {0.1, 0, 0}, {}, ws), InputError);
-  // Axial descent at λ_c/λ_h ≈ −1: vortex-ring state, momentum theory invalid.
+  // Forward descent at λ_c/λ_h ≈ −1, μ/λ_h ≈ 0.2: vortex-ring state, momentum theory invalid
+  // (axial descent uses the vortex-ring fit instead: test_vortex_ring.cpp).
   OperatingPoint d;
-  d.climb_speed_m_s = -0.05 * m.tip_speed_m_s();
+  d.airspeed_m_s = 0.05 * m.tip_speed_m_s();
+  d.alpha_shaft_rad = -80.0 * std::numbers::pi / 180.0;
   try {
     solve_response(m, d, {0.1, 0, 0}, {}, ws);
     ADD_FAILURE() << "expected InputError";

@@ -75,26 +75,15 @@ struct HarmonicBalance {
   const ConstrainedPeriodicSystem& sys;
   const PeriodicSystem* plain;  // for the optional analytic Jacobian
   int n, m, q, H, K, M;
-  Eigen::MatrixXd E;           // M × K synthesis
-  Eigen::MatrixXd P;           // K × M projection (trapezoidal rule)
+  const Eigen::MatrixXd& E;    // M × K synthesis
+  const Eigen::MatrixXd& P;    // K × M projection (trapezoidal rule)
   Eigen::MatrixXd xs, fs, ys;  // n × M, n × M, q × M samples
   Eigen::VectorXd ybar;
 
-  HarmonicBalance(const ConstrainedPeriodicSystem& s, const PeriodicSystem* pl, int h, int mm)
-      : sys(s),
-        plain(pl),
-        n(s.state_dimension()),
-        m(s.parameter_dimension()),
-        q(s.output_dimension()),
-        H(h),
-        K(2 * h + 1),
-        M(mm),
-        E(mm, 2 * h + 1),
-        P(2 * h + 1, mm),
-        xs(n, mm),
-        fs(n, mm),
-        ys(q, mm),
-        ybar(q) {
+  // E(j, ·) = [1, cos ψ_j, sin ψ_j, …, cos Hψ_j, sin Hψ_j], P = (2/M) Eᵀ with row 0 halved.
+  static void basis(int H, int M, Eigen::MatrixXd& E, Eigen::MatrixXd& P) {
+    E.resize(M, 2 * H + 1);
+    P.resize(2 * H + 1, M);
     for (int j = 0; j < M; ++j) {
       const double psi = kTwoPi * j / M;
       E(j, 0) = 1.0;
@@ -107,6 +96,23 @@ struct HarmonicBalance {
       }
     }
   }
+
+  HarmonicBalance(const ConstrainedPeriodicSystem& s, const PeriodicSystem* pl, int h, int mm,
+                  const Eigen::MatrixXd& e, const Eigen::MatrixXd& p)
+      : sys(s),
+        plain(pl),
+        n(s.state_dimension()),
+        m(s.parameter_dimension()),
+        q(s.output_dimension()),
+        H(h),
+        K(2 * h + 1),
+        M(mm),
+        E(e),
+        P(p),
+        xs(n, mm),
+        fs(n, mm),
+        ys(q, mm),
+        ybar(q) {}
   int size() const { return K * n + m; }
 
   Eigen::Map<const Eigen::MatrixXd> coeffs(const Eigen::VectorXd& u) const {
@@ -231,7 +237,9 @@ ConstrainedSolution solve_hb(const ConstrainedPeriodicSystem& system, const Peri
   if (initial.coefficients.size() > 0 && initial.rows() != n)
     throw InputError({}, "an initial Fourier series with one row per state");
 
-  HarmonicBalance hb(system, plain, H, M);
+  if (cache.synthesis.rows() != M || cache.synthesis.cols() != 2 * H + 1)
+    HarmonicBalance::basis(H, M, cache.synthesis, cache.projection);
+  HarmonicBalance hb(system, plain, H, M, cache.synthesis, cache.projection);
   const int K = 2 * H + 1;
   Eigen::VectorXd u = Eigen::VectorXd::Zero(hb.size());
   if (initial.coefficients.size() > 0) {
@@ -252,12 +260,14 @@ ConstrainedSolution solve_hb(const ConstrainedPeriodicSystem& system, const Peri
   double rnorm = inf_norm(R);
   double previous = rnorm;
   int it = 0;
+  int last_jacobian = -1;  // iteration at which this call computed the Jacobian
   for (; it < options.max_iterations && std::isfinite(rnorm) && rnorm > options.tolerance; ++it) {
     const bool slow = it > 0 && rnorm > options.jacobian_reuse_ratio * previous;
     if (!cache.valid || options.jacobian_reuse_ratio <= 0.0 || slow) {
       cache.lu.compute(hb.jacobian(u, options.fd_step));
       cache.valid = true;
       ++cache.jacobian_evaluations;
+      last_jacobian = it;
     }
     u -= cache.lu.solve(R);
     previous = rnorm;
@@ -269,6 +279,12 @@ ConstrainedSolution solve_hb(const ConstrainedPeriodicSystem& system, const Peri
   PeriodicSolution& sol = out.periodic;
   sol.converged = std::isfinite(rnorm) && rnorm <= options.tolerance;
   if (!sol.converged) cache.valid = false;
+  if (sol.converged && options.refresh_jacobian_at_solution && options.jacobian_reuse_ratio > 0.0 &&
+      last_jacobian >= 0 && last_jacobian < it - 1) {
+    // hb holds the samples of the last residual, i.e. at the converged u.
+    cache.lu.compute(hb.jacobian(u, options.fd_step));
+    ++cache.jacobian_evaluations;
+  }
   sol.iterations = it;
   sol.residual_norm = rnorm;
   sol.series.coefficients = hb.coeffs(u).transpose();

@@ -18,6 +18,11 @@ struct HarmonicBalanceOptions {
   /// Recompute the Jacobian only when the residual contracts by less than this factor per
   /// iteration (modified Newton); 0 → a fresh Jacobian at every iteration (full Newton).
   double jacobian_reuse_ratio = 0.0;
+  /// With a reused Jacobian (jacobian_reuse_ratio > 0): when this solve had to (re)compute the
+  /// Jacobian, recompute it once more at the converged solution before returning, so the next
+  /// nearby solve starts with the Jacobian of its neighbourhood (contraction ≈ ‖ΔJ‖ instead of
+  /// that of the first iterate). Costs one Jacobian; helps sequences of warm-started solves.
+  bool refresh_jacobian_at_solution = false;
 };
 
 /// Harmonic balance: unknowns X (n × (2H+1) Fourier coefficients of x); residual
@@ -37,6 +42,9 @@ struct HarmonicBalanceCache {
   int n = 0, harmonics = -1, samples = 0, parameters = 0;
   bool valid = false;
   int jacobian_evaluations = 0;  ///< counter, for diagnostics
+  /// Synthesis (M × (2H+1)) and projection ((2H+1) × M) matrices of the last (H, M), kept so
+  /// that repeated solves do not recompute M(2H+1) cosines and sines.
+  Eigen::MatrixXd synthesis, projection;
 };
 
 /// As above, reusing (and refreshing when convergence is slow) the Jacobian in `cache`

@@ -24,6 +24,7 @@ BladeFrame blade_frame(const BladeMotion& q, bool small_angles) {
   //   ŝ'  = (A' − B) r̂ + (B' + A) t̂ + C' ẑ,
   //   ŝ'' = (A'' − 2B' − A) r̂ + (B'' + 2A' − B) t̂ + C'' ẑ.
   double A, A1, A2, B, B1, B2, C, C1, C2;
+  double cb = 1.0, sb = 0.0, cz = 1.0, sz = 0.0;
   BladeFrame f;
   const double b = q.beta, b1 = q.dbeta, b2 = q.ddbeta;
   const double z = q.zeta, z1 = q.dzeta, z2 = q.ddzeta;
@@ -35,7 +36,7 @@ BladeFrame blade_frame(const BladeMotion& q, bool small_angles) {
     f.c = {z, 1.0, 0.0};
     f.n = {-b, 0.0, 1.0};
   } else {
-    const double cb = std::cos(b), sb = std::sin(b), cz = std::cos(z), sz = std::sin(z);
+    cb = std::cos(b), sb = std::sin(b), cz = std::cos(z), sz = std::sin(z);
     A = cb * cz;
     A1 = -sb * b1 * cz - cb * sz * z1;
     A2 = -cb * b1 * b1 * cz - sb * b2 * cz + 2.0 * sb * sz * b1 * z1 - cb * cz * z1 * z1 -
@@ -53,6 +54,16 @@ BladeFrame blade_frame(const BladeMotion& q, bool small_angles) {
   }
   f.ds = {A1 - B, B1 + A, C1};
   f.dds = {A2 - 2.0 * B1 - A, B2 + 2.0 * A1 - B, C2};
+  f.dsc = {A2 - B1, B2 + A1, C2};  // component-wise d/dψ of ŝ'
+  if (small_angles) {
+    f.dn = {-b1, 0.0, 0.0};
+    f.dds_dbeta2 = {0.0, 0.0, 1.0};
+    f.dds_dzeta2 = {0.0, -1.0, 0.0};
+  } else {
+    f.dds_dbeta2 = {-sb * cz, sb * sz, cb};
+    f.dds_dzeta2 = {-cb * sz, -cb * cz, 0.0};
+    f.dn = {-cb * b1 * cz + sb * sz * z1, cb * b1 * sz + sb * cz * z1, -sb * b1};
+  }
   return f;
 }
 
@@ -67,19 +78,33 @@ void hub_motion(const HubMotion* hub, double psi, double& dz, double& ddz) {
   }
 }
 
+void add_apparent_mass(AzimuthAero& a, double ddbeta, double ddphi) {
+  double* v[6] = {&a.fn_N, &a.fx_N, &a.fr_N, &a.flap_Nm, &a.lag_Nm, &a.pitch_Nm};
+  for (std::size_t k = 0; k < 6; ++k)
+    *v[k] += a.apparent_mass[k][0] * ddbeta + a.apparent_mass[k][1] * ddphi;
+}
+
+double root_pitch(const RotorModel& model, const Controls& c, double cpsi, double spsi,
+                  const BladeMotion& q) {
+  return c.theta0_rad + c.theta1c_rad * cpsi + c.theta1s_rad * spsi -
+         model.tan_delta3() * (q.beta - model.spec().precone_rad) + q.phi;
+}
+
 double root_pitch(const RotorModel& model, const Controls& c, double psi, const BladeMotion& q) {
-  const RotorSpec& sp = model.spec();
-  return c.theta0_rad + c.theta1c_rad * std::cos(psi) + c.theta1s_rad * std::sin(psi) -
-         std::tan(sp.delta3_rad) * (q.beta - sp.precone_rad) + q.phi;
+  return root_pitch(model, c, std::cos(psi), std::sin(psi), q);
 }
 
 AzimuthAero azimuth_aero(const RotorModel& model, const AeroContext& ctx, double psi,
                          const BladeMotion& q, AirloadMap* map, int j) {
+  return azimuth_aero(model, ctx, psi, std::cos(psi), std::sin(psi), q, map, j);
+}
+
+AzimuthAero azimuth_aero(const RotorModel& model, const AeroContext& ctx, double psi, double cpsi,
+                         double spsi, const BladeMotion& q, AirloadMap* map, int j) {
   const RotorSpec& sp = model.spec();
   const AeroOptions& ao = sp.aero;
   const double R = sp.radius_m, omegaR = model.tip_speed_m_s();
   const double eb = sp.hinge_offset_m / R;
-  const double cpsi = std::cos(psi), spsi = std::sin(psi);
   const BladeFrame f = blade_frame(q, ao.small_angles);
   double dz = 0.0, ddz = 0.0;
   hub_motion(ctx.hub, psi, dz, ddz);
@@ -92,7 +117,7 @@ AzimuthAero azimuth_aero(const RotorModel& model, const AeroContext& ctx, double
   const double ut0 = -dot(v0, f.c) + eb * f.c[1], ut1 = dot(f.ds, f.c);
   const double up0 = -dot(v0, f.n) + eb * f.n[1], up1 = dot(f.ds, f.n);
   const double ur0 = dot(v0, f.s) - eb * f.s[1];
-  const double theta_root = root_pitch(model, ctx.controls, psi, q);
+  const double theta_root = root_pitch(model, ctx.controls, cpsi, spsi, q);
 
   const auto& x = model.station_r_over_R();
   const auto& w = model.station_weight();
@@ -104,7 +129,23 @@ AzimuthAero azimuth_aero(const RotorModel& model, const AeroContext& ctx, double
   const double qfac = 0.5 * ctx.density * omegaR * omegaR;
   const double mach_fac = omegaR / ctx.sound_speed;
 
+  // Noncirculatory terms (blade-element.md, "Noncirculatory loads"): pitch rate θ' and the
+  // explicit part of θ'' (without β'', φ''), hub and free-stream parts of U_P'.
+  const bool nc = ao.noncirculatory;
+  const double k3 = model.tan_delta3();
+  const double th1 =
+      -ctx.controls.theta1c_rad * spsi + ctx.controls.theta1s_rad * cpsi - k3 * q.dbeta + q.dphi;
+  const double th2c = -(ctx.controls.theta1c_rad * cpsi + ctx.controls.theta1s_rad * spsi);
+  const double th2 = th2c - k3 * q.ddbeta + q.ddphi;
+  const double zddot = ddz / R;
+  const std::array<double, 3> v0d{-ctx.mu * spsi, -ctx.mu * cpsi, -zddot};
+  // U_P = −v0·n̂ + ē n_y + λ n_z + s ŝ'·n̂ (exact); d/dψ without λ, per unit s:
+  const double upd0 = -dot(v0d, f.n) - dot(v0, f.dn) + eb * f.dn[1];
+  const double upd1 = dot(f.dsc, f.n) + dot(f.ds, f.dn);
+  const double mass_fac = std::numbers::pi * 0.25 * ctx.density * omegaR * omegaR / R;  // ρπ/4 Ω²R
+
   AzimuthAero out;
+  out.frame = f;
   for (int i = 0; i < Nr; ++i) {
     const double xi = x[static_cast<std::size_t>(i)];
     const double s = xi - eb;
@@ -133,7 +174,8 @@ AzimuthAero azimuth_aero(const RotorModel& model, const AeroContext& ctx, double
       U2 = ut * ut + up * up;
       U = std::sqrt(U2);
       if (ao.reverse_flow) {
-        phi = std::atan2(up, ut);
+        // atan2 (full quadrant); for U_T > 0 it equals atan(U_P/U_T), which is cheaper.
+        phi = ut > 0.0 ? std::atan(up / ut) : std::atan2(up, ut);
         cphi = U > 0.0 ? ut / U : 1.0;
         sphi = U > 0.0 ? up / U : 0.0;
       } else {
@@ -148,12 +190,13 @@ AzimuthAero azimuth_aero(const RotorModel& model, const AeroContext& ctx, double
     double cl, cd, cm;
     if (ao.linear_lift) {
       const auto& ls = lin[static_cast<std::size_t>(i)];
-      // Thin-airfoil reverse flow: with the flow from the trailing edge (U_T < 0 and the
+      // Thin-airfoil reverse flow: with the flow from the trailing edge (|α| > 90° with the
       // full-quadrant φ) the section acts as a plate at α ∓ π, so the lift reverses with U_T
-      // (Johnson, Helicopter Theory §5.2, reverse-flow region). Without the wrap, a·α would
-      // grow to about a·π there. The small-angle textbook form needs no wrap (its α = θ − U_P/U_T
-      // already reverses the lift through U_T²).
-      const bool reversed = ao.reverse_flow && !ao.small_angles && ut < 0.0;
+      // (Johnson, Helicopter Theory §5.2, reverse-flow region); the same rule as
+      // airfoil::LinearAirfoil (docs/theory/airfoil.md). Without the wrap, a·α would grow to
+      // about a·π there. The small-angle textbook form needs no wrap (its α = θ − U_P/U_T).
+      const bool reversed =
+          ao.reverse_flow && !ao.small_angles && std::abs(alpha) > 0.5 * std::numbers::pi;
       const double alpha_lift =
           !reversed ? alpha : (alpha > 0.0 ? alpha - std::numbers::pi : alpha + std::numbers::pi);
       cl = ls.cl0 + ls.a * alpha_lift;
@@ -194,12 +237,49 @@ AzimuthAero azimuth_aero(const RotorModel& model, const AeroContext& ctx, double
     }
     const double fr = ao.radial_flow ? qfac * c * cd * U * ur : 0.0;  // radial (yawed) drag
     const double dr = w[static_cast<std::size_t>(i)] * R;
+    double Msec_total = Msec;
+    if (nc) {
+      // Theodorsen's noncirculatory lift and moment, pitch axis at the quarter chord (a = −1/2),
+      // plunge h = −U_P: L = ρπ(c²/4)(U_T θ̇ − U̇_P + (c/4)θ̈),
+      // M = −ρπ(c²/4)(−(c/4)U̇_P + (c/2)U_T θ̇ + (3c²/32)θ̈) (blade-element.md, Eqs NC1–NC2).
+      const double lam_dot = ctx.lambda_i0 * xi * (-ctx.kx * spsi + ctx.ky * cpsi);
+      double updot;  // d U_P / dψ with the β'' of q
+      if (ao.small_angles) {
+        updot = lam_dot + zddot + s * q.ddbeta + ctx.mu * (q.dbeta * cpsi - q.beta * spsi);
+      } else {
+        updot = upd0 + lam_dot * f.n[2] + lam * f.dn[2] + s * upd1;
+      }
+      const double ma = mass_fac * c * c;  // ρπ(c²/4)Ω²R [N/m per unit nondimensional accel.]
+      const double c4 = 0.25 * c / R;      // (c/4)/R
+      const double Lnc = ma * (ut * th1 - updot + c4 * th2);
+      const double Mnc = -ma * c * (-0.25 * updot + 0.5 * ut * th1 + 0.375 * c4 * th2);
+      // Direction: the chord normal, cos θ n̂ − sin θ ĉ (first order: n̂ − θ ĉ).
+      const double nz = ao.small_angles ? 1.0 : std::cos(theta);
+      const double nx = ao.small_angles ? theta : std::sin(theta);
+      fz += Lnc * nz;
+      fx += Lnc * nx;
+      Msec_total += Mnc;
+      // ∂/∂β'' and ∂/∂φ'' (U̇_P ∋ s β'', θ̈ ∋ φ'' − tan δ3 β'').
+      const double dL_db = ma * (-s - c4 * k3), dL_dp = ma * c4;
+      const double dM_db = -ma * c * (-0.25 * s - 0.375 * c4 * k3), dM_dp = -ma * c * 0.375 * c4;
+      const double sR = s * R;
+      out.apparent_mass[0][0] += nz * dL_db * dr;
+      out.apparent_mass[0][1] += nz * dL_dp * dr;
+      out.apparent_mass[1][0] += nx * dL_db * dr;
+      out.apparent_mass[1][1] += nx * dL_dp * dr;
+      out.apparent_mass[3][0] += sR * nz * dL_db * dr;
+      out.apparent_mass[3][1] += sR * nz * dL_dp * dr;
+      out.apparent_mass[4][0] += sR * nx * dL_db * dr;
+      out.apparent_mass[4][1] += sR * nx * dL_dp * dr;
+      out.apparent_mass[5][0] += dM_db * dr;
+      out.apparent_mass[5][1] += dM_dp * dr;
+    }
     out.fn_N += fz * dr;
     out.fx_N += fx * dr;
     out.fr_N += fr * dr;
     out.flap_Nm += s * R * fz * dr;
     out.lag_Nm += s * R * fx * dr;
-    out.pitch_Nm += Msec * dr;
+    out.pitch_Nm += Msec_total * dr;
     if (map != nullptr) {
       const std::size_t k = static_cast<std::size_t>(j * Nr + i);
       map->alpha_rad[k] = alpha;
@@ -213,7 +293,7 @@ AzimuthAero azimuth_aero(const RotorModel& model, const AeroContext& ctx, double
       map->fz_N_m[k] = fz;
       map->fx_N_m[k] = fx;
       map->fr_N_m[k] = fr;
-      map->m_Nm_m[k] = Msec;
+      map->m_Nm_m[k] = Msec_total;
     }
   }
   return out;

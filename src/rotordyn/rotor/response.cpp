@@ -55,24 +55,43 @@ void accelerations(const RotorModel& model, const AeroContext& ctx, double psi,
   double dz = 0.0, ddz = 0.0;
   detail::hub_motion(ctx.hub, psi, dz, ddz);
   const bool flt = model.num_dofs() == 3;
+  const bool nc = sp.aero.noncirculatory;
+  // Apparent mass (blade-element.md, Eq. NC3): the aerodynamic moments hold G q'' with
+  // G = a.apparent_mass; moved to the left-hand side, I_b → I_b − G_ββ/Ω² etc.
+  const auto& G = a.apparent_mass;
   double rb = a.flap_Nm / Om2 - (I + e * S) * m.beta -
               model.flap_spring_Nm_rad() / Om2 * (m.beta - sp.precone_rad) -
               sp.flap_damper_Nms_rad / Om * m.dbeta - S * ddz;
   if (flt) rb += 2.0 * I * m.beta * m.dzeta;
-  qdd[0] = rb / I;
-  if (!flt) return;
+  if (!flt) {
+    qdd[0] = rb / (nc ? I - G[3][0] / Om2 : I);
+    return;
+  }
   const double rz = a.lag_Nm / Om2 - e * S * m.zeta - 2.0 * I * m.beta * m.dbeta -
                     model.lag_spring_Nm_rad() / Om2 * m.zeta - sp.lag_damper_Nms_rad / Om * m.dzeta;
-  qdd[1] = rz / I;
-  const double If = model.pitch_inertia_kg_m2(), k3 = std::tan(sp.delta3_rad);
-  const double theta = detail::root_pitch(model, ctx.controls, psi, m);
+  const double If = model.pitch_inertia_kg_m2(), k3 = model.tan_delta3();
+  const double cpsi = std::cos(psi), spsi = std::sin(psi);
+  const double theta = detail::root_pitch(model, ctx.controls, cpsi, spsi, m);
   // θ_c'' = −(θ1c cos ψ + θ1s sin ψ); θ'' = θ_c'' − k3 β'' + φ''.
-  const double thc2 =
-      -(ctx.controls.theta1c_rad * std::cos(psi) + ctx.controls.theta1s_rad * std::sin(psi));
-  const double rp = a.pitch_Nm / Om2 - If * (theta + thc2 - k3 * qdd[0]) -
-                    model.pitch_spring_Nm_rad() / Om2 * m.phi -
-                    sp.pitch_damper_Nms_rad / Om * m.dphi;
-  qdd[2] = rp / If;
+  const double thc2 = -(ctx.controls.theta1c_rad * cpsi + ctx.controls.theta1s_rad * spsi);
+  const double rp0 = a.pitch_Nm / Om2 - If * (theta + thc2) -
+                     model.pitch_spring_Nm_rad() / Om2 * m.phi -
+                     sp.pitch_damper_Nms_rad / Om * m.dphi;
+  if (!nc) {
+    qdd[0] = rb / I;
+    qdd[1] = rz / I;
+    qdd[2] = (rp0 + If * k3 * qdd[0]) / If;
+    return;
+  }
+  // Mass matrix [β, ζ, φ] with the apparent mass (ζ'' does not enter the airloads).
+  Eigen::Matrix3d A;
+  A << I - G[3][0] / Om2, 0.0, -G[3][1] / Om2,  //
+      -G[4][0] / Om2, I, -G[4][1] / Om2,        //
+      -If * k3 - G[5][0] / Om2, 0.0, If - G[5][1] / Om2;
+  const Eigen::Vector3d q2 = A.partialPivLu().solve(Eigen::Vector3d(rb, rz, rp0));
+  qdd[0] = q2(0);
+  qdd[1] = q2(1);
+  qdd[2] = q2(2);
 }
 
 std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b) {
@@ -83,12 +102,12 @@ std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<dou
 // hub-loads.md): shear F = F_aero − ∫ m a dr = F_aero − M_b a_h − S ŝ̈; hinge moment from the
 // springs and dampers about the hinge axes, the integrated moment about the other axes;
 // transferred to the centre with e r̂ × F.
+// `f` is the blade triad of `m` including its accelerations (ŝ'').
 BladeRootLoads root_loads(const RotorModel& model, const AeroContext& ctx, double psi,
-                          const BladeMotion& m, const AzimuthAero& a) {
+                          const BladeMotion& m, const AzimuthAero& a, const detail::BladeFrame& f) {
   const RotorSpec& sp = model.spec();
   const auto& h = model.hinge_inertia();
   const double Om = sp.rotor_speed_rad_s, Om2 = Om * Om, e = sp.hinge_offset_m;
-  const detail::BladeFrame f = detail::blade_frame(m, sp.aero.small_angles);
   double dz = 0.0, ddz = 0.0;
   detail::hub_motion(ctx.hub, psi, dz, ddz);
   const std::array<double, 3> ah{-Om2 * e, 0.0, Om2 * ddz};  // hinge acceleration
@@ -104,11 +123,14 @@ BladeRootLoads root_loads(const RotorModel& model, const AeroContext& ctx, doubl
     Mraw[kk] = -a.flap_Nm * f.c[kk] - a.lag_Nm * f.n[kk] + a.pitch_Nm * f.s[kk] -
                h.first_moment_kg_m * sxa[kk] - h.flap_inertia_kg_m2 * Om2 * sxs[kk];
   }
-  // Components of the moment on the triad (ŝ, ĉ, n̂): orthonormal for exact kinematics; the
-  // first-order triad of the small-angle option is not, so solve B m = M_raw (B = [ŝ ĉ n̂]).
+  // Components of the moment on the triad (ŝ, ĉ, n̂): orthonormal for exact kinematics (then
+  // m = Bᵀ M_raw); the first-order triad of the small-angle option is not, so solve
+  // B m = M_raw (B = [ŝ ĉ n̂]).
   Eigen::Matrix3d Bm;
   Bm << f.s[0], f.c[0], f.n[0], f.s[1], f.c[1], f.n[1], f.s[2], f.c[2], f.n[2];
-  const Eigen::Vector3d comp = Bm.partialPivLu().solve(Eigen::Vector3d(Mraw[0], Mraw[1], Mraw[2]));
+  const Eigen::Vector3d mr(Mraw[0], Mraw[1], Mraw[2]);
+  const Eigen::Vector3d comp = sp.aero.small_angles ? Eigen::Vector3d(Bm.partialPivLu().solve(mr))
+                                                    : Eigen::Vector3d(Bm.transpose() * mr);
   double Ms = comp(0), Mn = comp(2);
   const double Mc = -(model.flap_spring_Nm_rad() * (m.beta - sp.precone_rad) +
                       sp.flap_damper_Nms_rad * Om * m.dbeta);
@@ -117,7 +139,7 @@ BladeRootLoads root_loads(const RotorModel& model, const AeroContext& ctx, doubl
     Ms = model.pitch_spring_Nm_rad() * m.phi + sp.pitch_damper_Nms_rad * Om * m.dphi;
   } else if (model.pitch_inertia_kg_m2() > 0.0) {
     // Pitch link carries the aerodynamic moment less the feathering inertia I_f Ω² (θ'' + θ).
-    const double k3 = std::tan(sp.delta3_rad);
+    const double k3 = model.tan_delta3();
     const double theta = detail::root_pitch(model, ctx.controls, psi, m);
     const double thc2 =
         -(ctx.controls.theta1c_rad * std::cos(psi) + ctx.controls.theta1s_rad * std::sin(psi));
@@ -140,8 +162,7 @@ BladeRootLoads root_loads(const RotorModel& model, const AeroContext& ctx, doubl
 }
 
 // Rotating (blade at azimuth ψ) → hub frame.
-HubLoads to_hub(const BladeRootLoads& b, double psi) {
-  const double c = std::cos(psi), s = std::sin(psi);
+HubLoads to_hub(const BladeRootLoads& b, double c, double s) {
   HubLoads h;
   h.Fx_N = b.Fx_N * c - b.Fy_N * s;
   h.Fy_N = b.Fx_N * s + b.Fy_N * c;
@@ -150,6 +171,10 @@ HubLoads to_hub(const BladeRootLoads& b, double psi) {
   h.My_Nm = b.Mx_Nm * s + b.My_Nm * c;
   h.Mz_Nm = b.Mz_Nm;
   return h;
+}
+
+HubLoads to_hub(const BladeRootLoads& b, double psi) {
+  return to_hub(b, std::cos(psi), std::sin(psi));
 }
 
 std::array<double, 6> arr(const BladeRootLoads& b) {
@@ -193,6 +218,17 @@ Flow flow_of(const RotorModel& model, const OperatingPoint& op) {
   f.lambda_c = op.airspeed_m_s > 0.0 ? op.airspeed_m_s * std::sin(op.alpha_shaft_rad) / VR
                                      : op.climb_speed_m_s / VR;
   return f;
+}
+
+// Induced inflow from the thrust (docs/theory/blade-element.md, "Inflow from the thrust"):
+// Glauert/Wheatley uniform momentum (seed 004 Eqs 13–14), except in axial descent (μ = 0,
+// λ_c < 0) where the axial-flight model of the inflow module applies — momentum theory in the
+// windmill-brake state, the empirical vortex-ring fit (seed 003 Eq. 3.6, Leishman's constants)
+// for −2 ≤ λ_c/λ_h < 0.
+double momentum_lambda_i(double CT, double mu, double lambda_c, const inflow::MomentumOptions& mo) {
+  if (mu == 0.0 && lambda_c < 0.0 && CT > 0.0)
+    return inflow::axial_inflow_lambda_i(CT, lambda_c, mo.kappa);
+  return inflow::uniform_momentum(CT, mu, lambda_c, mo).lambda_i;
 }
 
 // Effective linear twist for the closed-form seed.
@@ -250,19 +286,22 @@ class CoupledBlade final : public periodic::ConstrainedPeriodicSystem {
     const int n = model_.num_dofs();
     const AeroContext ctx = context(p);
     BladeMotion m = motion_from_state(n, x.data(), nullptr);
-    const AzimuthAero a = detail::azimuth_aero(model_, ctx, psi, m);
+    const double cpsi = std::cos(psi), spsi = std::sin(psi);
+    AzimuthAero a = detail::azimuth_aero(model_, ctx, psi, cpsi, spsi, m);
     double qdd[3] = {0.0, 0.0, 0.0};
     accelerations(model_, ctx, psi, m, a, qdd);
     for (int k = 0; k < n; ++k) {
       xdot(k) = x(n + k);
       xdot(n + k) = qdd[k];
     }
+    if (model_.spec().aero.noncirculatory) detail::add_apparent_mass(a, qdd[0], qdd[2]);
     m.ddbeta = qdd[0];
     if (n == 3) {
       m.ddzeta = qdd[1];
       m.ddphi = qdd[2];
     }
-    const HubLoads h = to_hub(root_loads(model_, ctx, psi, m, a), psi);
+    a.frame.add_accelerations(qdd[0], qdd[1]);  // a.frame was built without accelerations
+    const HubLoads h = to_hub(root_loads(model_, ctx, psi, m, a, a.frame), cpsi, spsi);
     y(0) = h.Fx_N;
     y(1) = h.Fy_N;
     y(2) = h.Fz_N;
@@ -275,7 +314,7 @@ class CoupledBlade final : public periodic::ConstrainedPeriodicSystem {
                    Eigen::Ref<Eigen::VectorXd> c) const override {
     if (p.size() == 0) return;
     const double CT = model_.num_blades() * ybar(2) / rhoA_VR2_;
-    c(0) = p(0) - inflow::uniform_momentum(CT, base_.mu, base_.lambda_c, mo_).lambda_i;
+    c(0) = p(0) - momentum_lambda_i(CT, base_.mu, base_.lambda_c, mo_);
   }
 
  private:
@@ -381,7 +420,7 @@ void fill_details(const RotorModel& model, const AeroContext& ctx, Solved& out) 
     out.motion[jj] =
         motion_from_state(n, out.sol.states.col(j).data(), out.sol.derivatives.col(j).data() + n);
     out.aero[jj] = detail::azimuth_aero(model, ctx, psi, out.motion[jj]);
-    out.root[jj] = root_loads(model, ctx, psi, out.motion[jj], out.aero[jj]);
+    out.root[jj] = root_loads(model, ctx, psi, out.motion[jj], out.aero[jj], out.aero[jj].frame);
     const HubLoads h = to_hub(out.root[jj], psi);
     mean.Fx_N += h.Fx_N;
     mean.Fy_N += h.Fy_N;
@@ -466,14 +505,49 @@ RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Con
       for (int k = 0; k < 20; ++k) {
         const double ct = sa * (c.theta0_rad / 6.0 * (1.0 + 1.5 * fl.mu * fl.mu) +
                                 fl.mu * c.theta1s_rad / 4.0 - (fl.lambda_c + lam_i) / 4.0);
-        lam_i = inflow::uniform_momentum(std::max(ct, 1e-6), fl.mu, fl.lambda_c, mo).lambda_i;
+        lam_i = momentum_lambda_i(std::max(ct, 1e-6), fl.mu, fl.lambda_c, mo);
       }
     }
   }
+  const bool warm =
+      opt.warm_start && w.warm_valid && w.warm_series.rows() == model.state_dimension();
   periodic::FourierSeries seed =
-      (opt.warm_start && w.warm_valid && w.warm_series.rows() == model.state_dimension())
-          ? w.warm_series
-          : closed_form_seed(model, op, c, fl.mu, fl.lambda_c + lam_i, H);
+      warm ? w.warm_series : closed_form_seed(model, op, c, fl.mu, fl.lambda_c + lam_i, H);
+
+  // Predictor (periodic-response.md, "Warm start and predictor"): u ≈ u_last + S (z − z_last),
+  // S the secant estimate of du/dz built from the previous converged calls.
+  const double VR = model.tip_speed_m_s();
+  const std::array<double, 6> z{c.theta0_rad,       c.theta1c_rad,        c.theta1s_rad,
+                                op.alpha_shaft_rad, op.airspeed_m_s / VR, op.climb_speed_m_s / VR};
+  auto same_hub = [&](const HubMotion& a) {
+    if (a.z_m.size() != opt.hub_motion.z_m.size()) return false;
+    for (std::size_t k = 0; k < a.z_m.size(); ++k)
+      if (a.z_m[k].n != opt.hub_motion.z_m[k].n || a.z_m[k].cos != opt.hub_motion.z_m[k].cos ||
+          a.z_m[k].sin != opt.hub_motion.z_m[k].sin)
+        return false;
+    return true;
+  };
+  const bool same_env = w.warm_valid && w.warm_density == op.density_kg_m3 &&
+                        w.warm_sound_speed == op.speed_of_sound_m_s && same_hub(w.warm_hub);
+  const Eigen::VectorXd u_last =
+      warm ? warm_unknowns(w.warm_series, w.warm_lambda_i) : Eigen::VectorXd();
+  const periodic::FourierSeries warm_seed = seed;
+  const double warm_lam_i = lam_i;
+  bool predicted = false;
+  if (warm && same_env && opt.method == ResponseMethod::kHarmonicBalance &&
+      w.sensitivity.rows() == u_last.size() && w.warm_series.harmonics() == H) {
+    Eigen::Matrix<double, 6, 1> dz;
+    for (int k = 0; k < 6; ++k)
+      dz(k) = z[static_cast<std::size_t>(k)] - w.warm_z[static_cast<std::size_t>(k)];
+    const Eigen::VectorXd u = u_last + w.sensitivity * dz;
+    if (u.allFinite()) {
+      seed.coefficients =
+          Eigen::Map<const Eigen::MatrixXd>(u.data(), seed.rows(), seed.coefficients.cols());
+      if (sp.inflow_model != InflowModel::kPrescribed) lam_i = u(u.size() - 1);
+      predicted = true;
+      ++w.predictions;
+    }
+  }
 
   Solved s;
   bool inflow_ok = sp.inflow_model == InflowModel::kPrescribed;
@@ -495,10 +569,17 @@ RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Con
     ho.tolerance = opt.tolerance;
     ho.max_iterations = opt.max_iterations;
     ho.jacobian_reuse_ratio = 0.25;
+    ho.refresh_jacobian_at_solution = opt.warm_start;
     Eigen::VectorXd p0(sys.parameter_dimension());
     if (p0.size() > 0) p0(0) = lam_i;
-    const periodic::ConstrainedSolution cs =
+    periodic::ConstrainedSolution cs =
         periodic::solve_constrained_harmonic_balance(sys, ho, seed, p0, w.hb_cache);
+    if (!cs.periodic.converged && predicted) {  // fall back to the plain warm start
+      if (p0.size() > 0) p0(0) = warm_lam_i;
+      const int its = cs.periodic.iterations;
+      cs = periodic::solve_constrained_harmonic_balance(sys, ho, warm_seed, p0, w.hb_cache);
+      cs.periodic.iterations += its;
+    }
     s.sol = cs.periodic;
     newton = s.sol.iterations;
     if (p0.size() > 0) {
@@ -524,17 +605,20 @@ RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Con
       if (sp.inflow_model == InflowModel::kPrescribed) break;
       ++inflow_it;
       const double CT = s.hub_mean.Fz_N / rhoA_VR2;
-      const inflow::MomentumInflow mi = inflow::uniform_momentum(CT, fl.mu, fl.lambda_c, mo);
-      const double g = mi.lambda_i - lam_i;
+      const bool axial = fl.mu == 0.0 && fl.lambda_c < 0.0 && CT > 0.0;
+      const inflow::MomentumInflow mi =
+          axial ? inflow::MomentumInflow{} : inflow::uniform_momentum(CT, fl.mu, fl.lambda_c, mo);
+      const double target = axial ? momentum_lambda_i(CT, fl.mu, fl.lambda_c, mo) : mi.lambda_i;
+      const double g = target - lam_i;
       if (std::abs(g) <= opt.inflow_tolerance && s.sol.converged) {
-        inflow_ok = mi.converged;
+        inflow_ok = axial || mi.converged;
         break;
       }
       if (inflow_it >= opt.max_inflow_iterations || !std::isfinite(g)) break;
-      double next = mi.lambda_i;
+      double next = target;
       if (have_prev && g != g_prev) {
         next = lam_i - g * (lam_i - lam_prev) / (g - g_prev);  // secant
-        if (!std::isfinite(next)) next = mi.lambda_i;
+        if (!std::isfinite(next)) next = target;
       }
       lam_prev = lam_i;
       g_prev = g;
@@ -543,18 +627,21 @@ RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Con
     }
   }
 
-  if (sp.inflow_model != InflowModel::kPrescribed) {
-    // Momentum theory has no solution in the vortex-ring state (seed 003 §1.3): refuse rather
-    // than return a number that looks converged.
+  if (sp.inflow_model != InflowModel::kPrescribed && fl.mu > 0.0) {
+    // Momentum theory has no solution in the vortex-ring state (seed 003 §1.3) and the
+    // empirical fit covers axial descent only: in forward descent refuse rather than return a
+    // number that looks converged.
     const double CT = s.hub_mean.Fz_N / rhoA_VR2;
     if (std::isfinite(CT) && CT > 0.0 &&
         inflow::classify_regime(CT, fl.mu, fl.lambda_c) == inflow::Regime::kVortexRingState)
       throw InputError({{}, 0, 0, "rotor.inflow_model"},
-                       "a flight condition where momentum inflow is valid: this descent "
+                       "a flight condition where momentum inflow is valid: this forward descent "
                        "(λ_c/λ_h = " +
                            std::to_string(fl.lambda_c / inflow::hover_inflow(CT)) +
                            ", μ/λ_h = " + std::to_string(fl.mu / inflow::hover_inflow(CT)) +
-                           ") is in the vortex-ring state; use a prescribed inflow");
+                           ") is in the vortex-ring state, where momentum inflow is invalid and "
+                           "the empirical vortex-ring fit applies to axial descent (airspeed 0) "
+                           "only; use a prescribed inflow");
   }
   RotorResponse r;
   r.converged = s.sol.converged && inflow_ok;
@@ -572,9 +659,27 @@ RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Con
     r.drees_ky = li.ky;
   }
   if (r.converged) {
+    const Eigen::VectorXd u_new = warm_unknowns(s.sol.series, lam_i);
+    if (!same_env || u_last.size() != u_new.size() || w.sensitivity.rows() != u_new.size()) {
+      w.sensitivity = Eigen::MatrixXd::Zero(u_new.size(), 6);
+    } else {
+      // Broyden's rank-one secant update S += (Δu − S Δz) Δzᵀ / (Δzᵀ Δz).
+      Eigen::Matrix<double, 6, 1> dz;
+      for (int k = 0; k < 6; ++k)
+        dz(k) = z[static_cast<std::size_t>(k)] - w.warm_z[static_cast<std::size_t>(k)];
+      const double dz2 = dz.squaredNorm();
+      if (dz2 > 0.0) {
+        const Eigen::VectorXd miss = (u_new - u_last) - w.sensitivity * dz;
+        w.sensitivity.noalias() += miss * (dz.transpose() / dz2);
+      }
+    }
     w.warm_valid = true;
     w.warm_series = s.sol.series;
     w.warm_lambda_i = lam_i;
+    w.warm_z = z;
+    w.warm_density = op.density_kg_m3;
+    w.warm_sound_speed = op.speed_of_sound_m_s;
+    w.warm_hub = opt.hub_motion;
   } else {
     w.warm_valid = false;
   }

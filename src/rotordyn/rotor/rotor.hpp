@@ -69,6 +69,11 @@ struct AeroOptions {
                               ///< a = lift slope at M = 0 of the station's airfoil
   bool small_angles = false;  ///< U_T = x + μ sin ψ − s ζ', U_P = λ + s β' + μ β cos ψ,
                               ///< U_R = μ cos ψ, φ = U_P/U_T, U = U_T, first-order frames
+  /// Noncirculatory (apparent-mass) section loads of thin-airfoil theory (Theodorsen's
+  /// noncirculatory part, pitch axis at the quarter chord; docs/theory/blade-element.md):
+  /// L_nc = ρπ(c²/4)(U_T θ̇ − U̇_P + (c/4) θ̈) along the chord normal and its pitching moment.
+  /// The blade-acceleration terms enter the blade equations as apparent mass (implicitly).
+  bool noncirculatory = false;
 };
 
 /// Rotor description (plain struct, SI units, radians). Validated by RotorModel's
@@ -172,6 +177,7 @@ class RotorModel {
   };
   const std::vector<LinearSection>& linear_sections() const { return linear_; }
   const std::vector<double>& station_lift_fade() const { return fade_; }
+  double tan_delta3() const { return tan_delta3_; }  ///< tan δ3 (cached)
 
  private:
   RotorSpec spec_;
@@ -182,6 +188,7 @@ class RotorModel {
   double pitch_inertia_ = 0.0;
   double k_flap_ = 0.0, k_lag_ = 0.0, k_pitch_ = 0.0;
   double solidity_ = 0.0;
+  double tan_delta3_ = 0.0;
 };
 
 /// Vertical (shaft-axis) hub motion z_H(ψ) = Σ (cos_n cos nψ + sin_n sin nψ) [m], positive up

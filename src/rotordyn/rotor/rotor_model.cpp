@@ -97,6 +97,7 @@ RotorModel::RotorModel(RotorSpec spec) : spec_(std::move(spec)) {
     linear_[i] = {c0.cl, s.airfoils.lift_slope_per_rad(x_[i], 0.0), c0.cd, c0.cm};
   }
   solidity_ = s.num_blades * chord_at(0.75) / (std::numbers::pi * R);
+  tan_delta3_ = std::tan(s.delta3_rad);
 
   // ---- inertia
   const double e = s.hinge_offset_m;
@@ -188,6 +189,7 @@ Workspace& Workspace::operator=(Workspace&&) noexcept = default;
 void Workspace::reset() {
   impl_->warm_valid = false;
   impl_->hb_cache.valid = false;
+  impl_->sensitivity.resize(0, 6);
 }
 
 }  // namespace rotordyn::rotor

@@ -258,6 +258,7 @@ void read_aerodynamics(const Section& s, rotor::AeroOptions& a) {
   a.radial_flow = s.boolean("radial_flow", true);
   a.linear_lift = s.boolean("linear_lift", false);
   a.small_angles = s.boolean("small_angles", false);
+  a.noncirculatory = s.boolean("noncirculatory", false);
   s.finish();
 }
 
