@@ -1,0 +1,150 @@
+#include "rotordyn/blade/beam_element.hpp"
+
+#include <cmath>
+
+#include "rotordyn/blade/quadrature.hpp"
+#include "rotordyn/core/error.hpp"
+
+namespace rotordyn::blade {
+
+namespace {
+
+// Local DOF indices (beam_element.hpp).
+constexpr int kU1 = 0, kV1 = 1, kVs1 = 2, kW1 = 3, kWs1 = 4, kPhi1 = 5;
+constexpr int kU2 = 6, kV2 = 7, kVs2 = 8, kW2 = 9, kWs2 = 10, kPhi2 = 11;
+constexpr int kPhiMid = 12, kUThird = 13, kUTwoThirds = 14;
+
+// Cubic c (s−a)(s−b)(s−d) and its s-derivative.
+double cubic(double c, double a, double b, double d, double s) {
+  return c * (s - a) * (s - b) * (s - d);
+}
+double cubic_ds(double c, double a, double b, double d, double s) {
+  return c * ((s - b) * (s - d) + (s - a) * (s - d) + (s - a) * (s - b));
+}
+
+void check_section(const BeamSection& p) {
+  const double values[] = {p.length_m, p.mass_kg_m,   p.ei_flap_Nm2, p.ei_lag_Nm2, p.gj_Nm2,
+                           p.ea_N,     p.cg_offset_m, p.km1_m,       p.km2_m,      p.pitch_rad};
+  for (double x : values)
+    if (!std::isfinite(x)) throw InputError({}, "finite beam section properties");
+  if (!(p.length_m > 0.0)) throw InputError({}, "a beam element length > 0");
+  if (p.mass_kg_m < 0.0 || p.ei_flap_Nm2 < 0.0 || p.ei_lag_Nm2 < 0.0 || p.gj_Nm2 < 0.0 ||
+      p.ea_N < 0.0 || p.km1_m < 0.0 || p.km2_m < 0.0)
+    throw InputError({}, "beam mass, stiffnesses and radii of gyration >= 0");
+  // ∫ρη² ≥ (∫ρη)²/∫ρ (Cauchy–Schwarz): about the elastic axis k_m2 ≥ |e_g|.
+  if (p.km2_m * p.km2_m < p.cg_offset_m * p.cg_offset_m * (1.0 - 1e-12))
+    throw InputError({},
+                     "k_m2 >= |e_g| (radii of gyration about the elastic axis: add e_g² to "
+                     "k_m2² when the data give it about the c.g.)");
+}
+
+}  // namespace
+
+BeamShapeRows beam_shape_rows(double s, double l) {
+  BeamShapeRows n;
+  for (auto* row : {&n.u, &n.du, &n.v, &n.dv, &n.ddv, &n.w, &n.dw, &n.ddw, &n.phi, &n.dphi})
+    row->setZero();
+  // Hermite cubics (seed 002 notes §1.2): H1 = 1−3s²+2s³, H2 = l(s−2s²+s³), H3 = 3s²−2s³,
+  // H4 = l(−s²+s³); d/dr = (1/l) d/ds.
+  const double h[4] = {1 - 3 * s * s + 2 * s * s * s, l * (s - 2 * s * s + s * s * s),
+                       3 * s * s - 2 * s * s * s, l * (-s * s + s * s * s)};
+  const double dh[4] = {(-6 * s + 6 * s * s) / l, 1 - 4 * s + 3 * s * s, (6 * s - 6 * s * s) / l,
+                        -2 * s + 3 * s * s};
+  const double ddh[4] = {(-6 + 12 * s) / (l * l), (-4 + 6 * s) / l, (6 - 12 * s) / (l * l),
+                         (-2 + 6 * s) / l};
+  const int iv[4] = {kV1, kVs1, kV2, kVs2};
+  const int iw[4] = {kW1, kWs1, kW2, kWs2};
+  for (int k = 0; k < 4; ++k) {
+    n.v(iv[k]) = h[k];
+    n.dv(iv[k]) = dh[k];
+    n.ddv(iv[k]) = ddh[k];
+    n.w(iw[k]) = h[k];
+    n.dw(iw[k]) = dh[k];
+    n.ddw(iw[k]) = ddh[k];
+  }
+  // Cubic Lagrange u on s = 0, 1/3, 2/3, 1 (seed 002 notes §1.2).
+  const double t1 = 1.0 / 3.0, t2 = 2.0 / 3.0;
+  const int iu[4] = {kU1, kUThird, kUTwoThirds, kU2};
+  const double cu[4][4] = {
+      {-4.5, t1, t2, 1.0}, {13.5, 0.0, t2, 1.0}, {-13.5, 0.0, t1, 1.0}, {4.5, 0.0, t1, t2}};
+  for (int k = 0; k < 4; ++k) {
+    n.u(iu[k]) = cubic(cu[k][0], cu[k][1], cu[k][2], cu[k][3], s);
+    n.du(iu[k]) = cubic_ds(cu[k][0], cu[k][1], cu[k][2], cu[k][3], s) / l;
+  }
+  // Quadratic Lagrange φ on s = 0, 1/2, 1: N1 = (1−s)(1−2s), N2 = 4s(1−s), N3 = s(2s−1).
+  n.phi(kPhi1) = (1 - s) * (1 - 2 * s);
+  n.phi(kPhiMid) = 4 * s * (1 - s);
+  n.phi(kPhi2) = s * (2 * s - 1);
+  n.dphi(kPhi1) = (-3 + 4 * s) / l;
+  n.dphi(kPhiMid) = (4 - 8 * s) / l;
+  n.dphi(kPhi2) = (4 * s - 1) / l;
+  return n;
+}
+
+double beam_tension_inboard_N(const BeamSection& p, double r_in, double t_out, double omega) {
+  const double r_out = r_in + p.length_m;
+  return t_out + 0.5 * p.mass_kg_m * omega * omega * (r_out * r_out - r_in * r_in);
+}
+
+BeamElementMatrices beam_element_matrices(const BeamSection& p, double r_in, double t_out,
+                                          double omega) {
+  check_section(p);
+  if (!std::isfinite(r_in) || r_in < 0.0 || !std::isfinite(t_out) || !std::isfinite(omega))
+    throw InputError({}, "a finite element radius >= 0, outboard tension and rotor speed");
+  const double l = p.length_m, m = p.mass_kg_m, w2 = omega * omega;
+  const double c = std::cos(p.pitch_rad), s = std::sin(p.pitch_rad);
+  const double k1sq = p.km1_m * p.km1_m, k2sq = p.km2_m * p.km2_m, eg = p.cg_offset_m;
+  const double r_out = r_in + l;
+  // Pitch-rotated bending stiffness (seed 002 notes §1.2, U): with the in-plane deflection
+  // measured toward the leading edge (v_lead = −v), U = ½[EI_vv v_lead''² + 2 EI_vw v_lead''w''
+  // + EI_ww w''²].
+  const double ei_vv = p.ei_lag_Nm2 * c * c + p.ei_flap_Nm2 * s * s;
+  const double ei_ww = p.ei_flap_Nm2 * c * c + p.ei_lag_Nm2 * s * s;
+  const double ei_vw = (p.ei_lag_Nm2 - p.ei_flap_Nm2) * s * c;
+
+  BeamElementMatrices out;
+  out.mass.setZero();
+  out.stiffness.setZero();
+  const Quadrature q = gauss_legendre(4, 0.0, 1.0);
+  for (std::size_t g = 0; g < q.nodes.size(); ++g) {
+    const double xi = q.nodes[g], dr = q.weights[g] * l;
+    const double r = r_in + xi * l;
+    // Centrifugal tension T(r) = ∫_r^R m Ω² ρ dρ (seed 002 notes §1.2, kinetic energy [R]).
+    const double tension = t_out + 0.5 * m * w2 * (r_out * r_out - r * r);
+    const BeamShapeRows n = beam_shape_rows(xi, l);
+    using Row = Eigen::Matrix<double, 1, kBeamElementDofs>;
+    const Row vl = -n.v, dvl = -n.dv, ddvl = -n.ddv;  // lead-positive in-plane deflection
+    auto sym = [](const auto& a, const auto& b) {
+      return BeamElementMatrix(a.transpose() * b + b.transpose() * a);
+    };
+    // Kinetic energy, section point (r+u−v_lead'·y_s−w'·z_s, v_lead+y_s, w+z_s) with
+    // (y_s, z_s) = η(cos, sin)(θ+φ) + ζ(−sin, cos)(θ+φ); ∫ρ = m, ∫ρη = m e_g, ∫ρη² = m k_m2²,
+    // ∫ρζ² = m k_m1². Bending rotary inertia (m k² v'², w'²) is left out (Euler–Bernoulli), and
+    // with it the axial–slope inertia coupling −2 m e_g u̇(cosθ v̇_lead' + sinθ ẇ') of the same
+    // order (keeping it without the rotary term would make M indefinite).
+    BeamElementMatrix mass =
+        m * (n.u.transpose() * n.u + vl.transpose() * vl + n.w.transpose() * n.w) +
+        m * (k1sq + k2sq) * n.phi.transpose() * n.phi;
+    mass += m * eg * (c * sym(n.w, n.phi) - s * sym(vl, n.phi));
+    // Strain energy: EA u'², pitch-rotated bending, GJ φ'².
+    BeamElementMatrix stiff = p.ea_N * n.du.transpose() * n.du + ei_vv * ddvl.transpose() * ddvl +
+                              ei_ww * n.ddw.transpose() * n.ddw + ei_vw * sym(ddvl, n.ddw) +
+                              p.gj_Nm2 * n.dphi.transpose() * n.dphi;
+    // Centrifugal potential −½Ω²∫ρ(x² + y²), linearised about the undeformed blade:
+    //  tension stiffening ½T(v'² + w'²); spin softening −½mΩ²(u² + v²);
+    //  propeller moment ½mΩ²(k_m2² − k_m1²) cos2θ φ²;
+    //  c.g.-offset terms mΩ²e_g[sinθ v_lead φ + u(cosθ v_lead' + sinθ w') + r φ(cosθ w' − sinθ
+    //  v_lead')].
+    stiff += tension * (dvl.transpose() * dvl + n.dw.transpose() * n.dw);
+    stiff -= m * w2 * (n.u.transpose() * n.u + vl.transpose() * vl);
+    stiff += m * w2 * (k2sq - k1sq) * (c * c - s * s) * n.phi.transpose() * n.phi;
+    stiff += m * w2 * eg *
+             (s * sym(vl, n.phi) + c * sym(n.u, dvl) + s * sym(n.u, n.dw) +
+              r * (c * sym(n.dw, n.phi) - s * sym(dvl, n.phi)));
+    out.mass += dr * mass;
+    out.stiffness += dr * stiff;
+  }
+  return out;
+}
+
+}  // namespace rotordyn::blade

@@ -1,0 +1,62 @@
+// Rotating-beam finite element for flap (w), lag (v), elastic twist (φ) and extension (u):
+// the 15-DOF element of seed 002 §II (notes 002 §1.2), with Hermite cubic v and w, quadratic
+// Lagrange φ (one interior node) and cubic Lagrange u (two interior nodes). Linear free
+// vibration about the undeformed state in the rotating blade frame (docs/theory/beam-element.md).
+// SI units; radii are measured from the rotor centre.
+#pragma once
+
+#include <Eigen/Dense>
+#include <array>
+
+namespace rotordyn::blade {
+
+/// Section properties, constant over one element (CONVENTIONS.md signs: v positive lagging,
+/// w up, φ leading edge up, chordwise offsets positive toward the leading edge).
+struct BeamSection {
+  double length_m = 0.0;
+  double mass_kg_m = 0.0;    ///< m, mass per unit length
+  double ei_flap_Nm2 = 0.0;  ///< EI_y, bending about the chord line (w at zero pitch)
+  double ei_lag_Nm2 = 0.0;   ///< EI_z, bending about the section normal (v at zero pitch)
+  double gj_Nm2 = 0.0;       ///< torsional stiffness
+  double ea_N = 0.0;         ///< axial stiffness
+  double cg_offset_m = 0.0;  ///< e_g, c.g. ahead of the elastic axis
+  /// Mass radii of gyration about the ELASTIC AXIS: k_m1² = ∫ρζ²/m (across the thickness),
+  /// k_m2² = ∫ρη²/m (along the chord); so k_m2 ≥ |e_g| is required.
+  double km1_m = 0.0;
+  double km2_m = 0.0;
+  double pitch_rad = 0.0;  ///< local pitch θ (pretwist + collective), leading edge up
+};
+
+/// Element degrees of freedom, local order (end node 1, end node 2, interior nodes):
+///   [u1 v1 v1' w1 w1' φ1 | u2 v2 v2' w2 w2' φ2 | φ(1/2) u(1/3) u(2/3)]
+/// Slopes are d/dr (per metre).
+inline constexpr int kBeamElementDofs = 15;
+inline constexpr int kBeamNodeDofs = 6;      ///< u v v' w w' φ at each end node
+inline constexpr int kBeamInteriorDofs = 3;  ///< φ(1/2), u(1/3), u(2/3)
+enum BeamNodeDof : int { kDofU = 0, kDofV = 1, kDofVs = 2, kDofW = 3, kDofWs = 4, kDofPhi = 5 };
+
+using BeamElementMatrix = Eigen::Matrix<double, kBeamElementDofs, kBeamElementDofs>;
+
+struct BeamElementMatrices {
+  BeamElementMatrix mass;       ///< kg-based, symmetric positive semi-definite
+  BeamElementMatrix stiffness;  ///< structural + centrifugal (Ω²) terms, symmetric
+};
+
+/// Shape-function rows of one field at local coordinate s ∈ [0, 1] (value and d/dr, d²/dr²).
+struct BeamShapeRows {
+  Eigen::Matrix<double, 1, kBeamElementDofs> u, du, v, dv, ddv, w, dw, ddw, phi, dphi;
+};
+BeamShapeRows beam_shape_rows(double s, double length_m);
+
+/// Mass and stiffness matrices of one element spanning [r_inboard, r_inboard + length] at rotor
+/// speed Ω, with the centrifugal tension at its outboard end T_out = ∫_{r_out}^{R} m Ω² ρ dρ.
+/// Exact 4-point Gauss–Legendre quadrature (integrands are polynomials of degree ≤ 7).
+/// Throws InputError for non-positive length, negative mass/stiffness or non-finite input.
+BeamElementMatrices beam_element_matrices(const BeamSection& section, double r_inboard_m,
+                                          double tension_outboard_N, double omega_rad_s);
+
+/// Centrifugal tension at the inboard end, T_in = T_out + m Ω² (r_out² − r_in²)/2.
+double beam_tension_inboard_N(const BeamSection& section, double r_inboard_m,
+                              double tension_outboard_N, double omega_rad_s);
+
+}  // namespace rotordyn::blade

@@ -1,0 +1,74 @@
+// Assembly of the 15-DOF rotating-beam elements (beam_element.hpp) into one blade, root
+// conditions, and rotating natural modes by the generalized symmetric eigenproblem
+// K x = ω² M x (seed 002 notes §1.3 step 1; docs/theory/beam-element.md). Undamped modes about
+// the undeformed blade: Coriolis (gyroscopic) and damper terms are not in the eigenproblem.
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "rotordyn/blade/beam_element.hpp"
+
+namespace rotordyn::blade {
+
+enum class BeamRootType {
+  kHingeless,   ///< cantilever: u, v, v', w, w', φ clamped at the root radius
+  kArticulated  ///< hinges at the root radius: u = v = w = 0; v', w', φ free with root springs
+};
+
+struct BeamRoot {
+  BeamRootType type = BeamRootType::kHingeless;
+  double flap_spring_Nm_rad = 0.0;   ///< K_β on w' at the root (articulated only)
+  double lag_spring_Nm_rad = 0.0;    ///< K_ζ on v' at the root (articulated only)
+  double pitch_spring_Nm_rad = 0.0;  ///< K_φ on φ at the root (articulated only)
+};
+
+/// One blade: elements from root to tip, piecewise-constant properties.
+struct BeamBlade {
+  double root_radius_m = 0.0;  ///< inboard end of the first element (clamp or hinge radius)
+  std::vector<BeamSection> elements;
+  BeamRoot root;
+  double tip_radius_m() const;
+};
+
+/// Global DOF numbering: end node i (0 = root) holds u v v' w w' φ at 6 i + BeamNodeDof;
+/// element e's interior DOFs φ(1/2), u(1/3), u(2/3) follow all node DOFs, at
+/// 6 (n_elements + 1) + 3 e + k.
+int beam_node_dof(int node, BeamNodeDof dof);
+int beam_interior_dof(int n_elements, int element, int k);
+int beam_dof_count(int n_elements);
+
+/// Assembled matrices over all DOFs, root springs included, and the DOFs left free by the
+/// root condition (increasing).
+struct BeamSystem {
+  Eigen::MatrixXd mass;
+  Eigen::MatrixXd stiffness;
+  std::vector<int> free_dofs;
+};
+/// Throws InputError for an empty blade, a negative root radius or negative springs.
+BeamSystem assemble_beam(const BeamBlade& blade, double omega_rad_s);
+
+enum class BeamModeKind { kFlap, kLag, kTorsion, kAxial };
+std::string to_string(BeamModeKind kind);
+
+struct BeamMode {
+  double eigenvalue_rad2_s2 = 0.0;  ///< ω²; negative means a static divergence
+  double frequency_rad_s = 0.0;     ///< √max(ω², 0)
+  double frequency_Hz = 0.0;
+  double frequency_per_rev = 0.0;  ///< ω/Ω (0 when Ω = 0)
+  /// Kinetic-energy fractions x_gᵀ M_gg x_g / Σ_g (groups: w,w' | v,v' | φ | u), sum 1.
+  double flap_fraction = 0.0, lag_fraction = 0.0, torsion_fraction = 0.0, axial_fraction = 0.0;
+  BeamModeKind kind = BeamModeKind::kFlap;  ///< largest fraction
+  /// All global DOFs (constrained ones 0), xᵀ M x = 1; sign: dominant field at the tip ≥ 0.
+  Eigen::VectorXd shape;
+};
+
+/// Rotating natural modes at rotor speed Ω, in increasing frequency; at most max_modes
+/// (all free DOFs when max_modes ≤ 0).
+std::vector<BeamMode> beam_modes(const BeamBlade& blade, double omega_rad_s, int max_modes = 0);
+
+/// Values of one node DOF of a global vector at the n_elements + 1 end nodes, root to tip.
+Eigen::VectorXd beam_nodal_values(const Eigen::VectorXd& shape, int n_elements, BeamNodeDof dof);
+
+}  // namespace rotordyn::blade
