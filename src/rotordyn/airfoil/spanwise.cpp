@@ -49,6 +49,8 @@ void SpanwiseAirfoils::locate(double r_over_R, std::size_t& i, double& w) const 
 }
 
 Coefficients SpanwiseAirfoils::evaluate(double r_over_R, double alpha_rad, double mach) const {
+  // One airfoil along the whole span (the common case): no blending, no search.
+  if (stations_.size() == 1) return stations_.front().airfoil->evaluate(alpha_rad, mach);
   if (stations_.empty()) throw InputError({}, "no airfoil defined for the blade");
   std::size_t i = 0;
   double w = 0.0;

@@ -62,23 +62,92 @@ inline void locate_periodic(const std::vector<double>& x, double a, double perio
 }
 }  // namespace
 
-InterpolatedBlock::InterpolatedBlock(const C81Table& table)
-    : mach_(table.mach), values_(table.values) {
-  alpha_rad_.reserve(table.alpha_deg.size());
-  for (double a : table.alpha_deg) alpha_rad_.push_back(deg_to_rad(a));
+IndexedGrid::IndexedGrid(std::vector<double> nodes) : x_(std::move(nodes)) {
+  const std::size_t n = x_.size();
+  if (n < 2) return;
+  const double span = x_.back() - x_.front();
+  double min_spacing = span;
+  for (std::size_t i = 0; i + 1 < n; ++i) min_spacing = std::min(min_spacing, x_[i + 1] - x_[i]);
+  // Cells no wider than the smallest spacing hold at most one node each, so the guess is at
+  // most one node (plus rounding) below the answer.
+  std::size_t cells = kMaxCells;
+  if (min_spacing > 0.0 && span / min_spacing < static_cast<double>(kMaxCells))
+    cells = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(span / min_spacing)));
+  inv_h_ = static_cast<double>(cells) / span;
+  if (!std::isfinite(inv_h_) || !(span > 0.0)) {
+    cells = 1;
+    inv_h_ = 0.0;
+  }
+  step_up_.assign(x_.begin() + 1, x_.end());
+  step_up_.back() = std::numeric_limits<double>::infinity();
+  const double h = span / static_cast<double>(cells);
+  cells_.resize(cells);
+  std::size_t i = 0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    const double cell_start = x_.front() + static_cast<double>(c) * h;
+    while (i + 2 < n && x_[i + 1] <= cell_start) ++i;
+    cells_[c] = {step_up_[i], static_cast<std::uint32_t>(i)};
+  }
 }
 
-double InterpolatedBlock::evaluate(double alpha_rad_wrapped, double mach) const {
-  std::size_t i0, i1, j0, j1;
-  double t, u;
-  locate_periodic(alpha_rad_, alpha_rad_wrapped, kTwoPi, i0, i1, t);
-  locate_clamped(mach_, mach, j0, j1, u);
-  const std::size_t nm = mach_.size();
-  // Bilinear interpolation written as (1-w) v0 + w v1 so that w = 0 and w = 1 give the
-  // nodes exactly.
-  const double r0 = (1.0 - u) * values_[i0 * nm + j0] + u * values_[i0 * nm + j1];
-  const double r1 = (1.0 - u) * values_[i1 * nm + j0] + u * values_[i1 * nm + j1];
-  return (1.0 - t) * r0 + t * r1;
+std::size_t IndexedGrid::lower_node(double v) const {
+  const std::size_t n = x_.size();
+  if (n < 2) return 0;
+  if (!(v >= x_.front() && v <= x_.back())) {
+    // Outside the grid or NaN: the binary search this index replaces, clamped to [0, n-2].
+    std::size_t k =
+        static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), v) - x_.begin());
+    if (k == 0) k = 1;
+    if (k > n - 1) k = n - 1;
+    return k - 1;
+  }
+  const std::size_t c =
+      std::min(static_cast<std::size_t>((v - x_.front()) * inv_h_), cells_.size() - 1);
+  // A cell holds at most one node, so one step up (written without a branch) is almost always
+  // the answer; the loops fix the rare cases (rounding of c, cells capped at kMaxCells).
+  const Cell& cell = cells_[c];
+  std::size_t i = cell.lower + static_cast<std::size_t>(v >= cell.step_up);
+  if (v >= step_up_[i] || (i > 0 && x_[i] > v)) [[unlikely]] {
+    while (v >= step_up_[i]) ++i;
+    while (i > 0 && x_[i] > v) --i;
+  }
+  return i;
+}
+
+InterpolatedBlock::InterpolatedBlock(const C81Table& table)
+    : mach_(table.mach), values_(table.values), nm_(table.mach.size()) {
+  std::vector<double> alpha_rad;
+  alpha_rad.reserve(table.alpha_deg.size());
+  for (double a : table.alpha_deg) alpha_rad.push_back(deg_to_rad(a));
+  alpha_ = IndexedGrid(std::move(alpha_rad));
+  if (!alpha_.nodes().empty())
+    seam_width_rad_ = alpha_.nodes().front() + kTwoPi - alpha_.nodes().back();
+}
+
+// Periodic lookup in α (period 2π): inside the table between the bracketing nodes, outside it
+// across the seam between the last node and the first node + 2π (docs/theory/airfoil.md,
+// "α wrapping").
+Bracket InterpolatedBlock::locate_alpha(double a) const {
+  const std::vector<double>& x = alpha_.nodes();
+  const std::size_t n = x.size();
+  if (n == 1) return {0, 0, 0.0};
+  const double first = x.front();
+  const double last = x.back();
+  if (a < first) a += kTwoPi;
+  if (a >= first + kTwoPi) a -= kTwoPi;
+  if (a > last) return {n - 1, 0, (a - last) / seam_width_rad_};
+  const std::size_t i0 = alpha_.lower_node(a);
+  return {i0, i0 + 1, (a - x[i0]) / (x[i0 + 1] - x[i0])};
+}
+
+// Mach clamped to the end nodes (docs/theory/airfoil.md, "Table airfoil").
+Bracket InterpolatedBlock::locate_mach(double v) const {
+  const std::vector<double>& x = mach_.nodes();
+  const std::size_t n = x.size();
+  if (n == 1 || !(v > x.front())) return {0, 0, 0.0};
+  if (v >= x.back()) return {n - 1, n - 1, 0.0};
+  const std::size_t i0 = mach_.lower_node(v);
+  return {i0, i0 + 1, (v - x[i0]) / (x[i0 + 1] - x[i0])};
 }
 
 double column_value(const C81Table& table, std::size_t j_mach, double alpha_deg) {
@@ -110,6 +179,10 @@ TableAirfoil::TableAirfoil(C81Data data) : data_(std::move(data)) {
   cl_ = InterpolatedBlock(data_.cl);
   cd_ = InterpolatedBlock(data_.cd);
   cm_ = InterpolatedBlock(data_.cm);
+  cd_alpha_as_cl_ = cd_.alpha_rad() == cl_.alpha_rad();
+  cd_mach_as_cl_ = cd_.mach() == cl_.mach();
+  cm_alpha_as_cl_ = cm_.alpha_rad() == cl_.alpha_rad();
+  cm_mach_as_cl_ = cm_.mach() == cl_.mach();
   for (std::size_t j = 0; j < data_.cl.mach.size(); ++j) {
     double a0 = zero_lift_angle_deg(data_.cl, j);
     if (std::isnan(a0)) a0 = 0.0;
@@ -120,7 +193,14 @@ TableAirfoil::TableAirfoil(C81Data data) : data_(std::move(data)) {
 
 Coefficients TableAirfoil::evaluate(double alpha_rad, double mach) const {
   const double a = wrap_angle_rad(alpha_rad);
-  return {cl_.evaluate(a, mach), cd_.evaluate(a, mach), cm_.evaluate(a, mach)};
+  const Bracket cl_alpha = cl_.locate_alpha(a);
+  const Bracket cl_mach = cl_.locate_mach(mach);
+  const Bracket cd_alpha = cd_alpha_as_cl_ ? cl_alpha : cd_.locate_alpha(a);
+  const Bracket cd_mach = cd_mach_as_cl_ ? cl_mach : cd_.locate_mach(mach);
+  const Bracket cm_alpha = cm_alpha_as_cl_ ? cl_alpha : cm_.locate_alpha(a);
+  const Bracket cm_mach = cm_mach_as_cl_ ? cl_mach : cm_.locate_mach(mach);
+  return {cl_.interpolate(cl_alpha, cl_mach), cd_.interpolate(cd_alpha, cd_mach),
+          cm_.interpolate(cm_alpha, cm_mach)};
 }
 
 double TableAirfoil::lift_slope_per_rad(double mach) const {
