@@ -89,6 +89,58 @@ TEST(NonlinearSolver, NonFiniteEvaluationIsAFailedStep) {
   EXPECT_NEAR(s.x[0], 0.25, 1e-9);
 }
 
+// A given exact Jacobian replaces the n forward differences: the linear system above is then
+// solved with the initial evaluation plus one trial step = 2 evaluations, no FD Jacobian.
+TEST(NonlinearSolver, GivenJacobianSkipsFiniteDifferences) {
+  Eigen::Matrix3d A;
+  A << 4, -1, 0.5, 2, 5, -1, -0.3, 1, 3;
+  const Eigen::Vector3d b(1.0, -2.0, 0.5);
+  auto F = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    r = A * x - b;
+    return true;
+  };
+  SolverOptions opt;
+  opt.tolerance = 1e-9;
+  opt.max_scaled_step = 10.0;
+  opt.unknown_scale = {0.5, 2.0, 1.0};  // the given Jacobian is unscaled: scaling is internal
+  opt.residual_scale = {3.0, 1.0, 0.2};
+  opt.initial_jacobian = A;
+  const SolverResult s = solve_nonlinear(F, Eigen::VectorXd::Zero(3), opt);
+  ASSERT_TRUE(s.converged) << s.message;
+  EXPECT_EQ(s.iterations, 1);
+  EXPECT_EQ(s.evaluations, 2);
+  EXPECT_EQ(s.jacobian_evaluations, 0);
+  const Eigen::Vector3d exact = A.lu().solve(b);
+  EXPECT_LT((s.x - exact).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+// A wrong initial Jacobian (sign of A reversed: its Newton step goes uphill) must not spoil
+// the solve: the failed step triggers a finite-difference Jacobian and the root is reached.
+TEST(NonlinearSolver, WrongGivenJacobianFallsBackToDifferences) {
+  Eigen::Matrix3d A;
+  A << 4, -1, 0.5, 2, 5, -1, -0.3, 1, 3;
+  const Eigen::Vector3d b(1.0, -2.0, 0.5);
+  auto F = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    r = A * x - b;
+    return true;
+  };
+  SolverOptions opt;
+  opt.tolerance = 1e-9;
+  opt.max_scaled_step = 10.0;
+  opt.initial_jacobian = -A;
+  const SolverResult s = solve_nonlinear(F, Eigen::VectorXd::Zero(3), opt);
+  ASSERT_TRUE(s.converged) << s.message;
+  EXPECT_GE(s.jacobian_evaluations, 1);
+  const Eigen::Vector3d exact = A.lu().solve(b);
+  EXPECT_LT((s.x - exact).cwiseAbs().maxCoeff(), 1e-9);
+  // Wrong size or non-finite entries are input errors.
+  opt.initial_jacobian = Eigen::MatrixXd::Identity(2, 2);
+  EXPECT_THROW(solve_nonlinear(F, Eigen::VectorXd::Zero(3), opt), InputError);
+  opt.initial_jacobian = Eigen::MatrixXd::Identity(3, 3);
+  opt.initial_jacobian(1, 2) = NAN;
+  EXPECT_THROW(solve_nonlinear(F, Eigen::VectorXd::Zero(3), opt), InputError);
+}
+
 TEST(NonlinearSolver, BadInput) {
   auto F = [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
     r = x;

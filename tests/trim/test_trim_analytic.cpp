@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
+#include "rotordyn/airfoil/linear_airfoil.hpp"
 #include "rotordyn/core/error.hpp"
 #include "rotordyn/inflow/inflow.hpp"
 #include "rotordyn/trim/first_harmonic.hpp"
@@ -212,6 +214,118 @@ TEST(FreeFlightTrim, Seed004Figure5Trends) {
       EXPECT_GT(std::abs(th1s[i]), std::abs(th1s[i - 1])) << "mu = " << mus[i];
     }
   }
+}
+
+// A first-harmonic approximation only changes the path of the Newton–Broyden trim, not its
+// answer: the wind-tunnel trim of the seed 004 rotor with an approximation that is off by
+// 10–20 % in γ, a and ν_β still reaches the closed-form inversion of
+// ZeroFlappingMatchesClosedFormInversion (seed 004 notes §1.4) to 1e-8, and with the exact
+// approximation the analytic trim is already the answer (one rotor evaluation).
+TEST(WindTunnelTrim, FirstHarmonicApproximationKeepsTheAnswer) {
+  const auto rot = seed004_rotor();
+  const double mu = 0.25, alpha = -2.0 * kPi / 180.0, ct_s = 0.08;
+  WindTunnelTrimSpec spec;
+  spec.operating_point.airspeed_m_s = mu * rot.tip_speed_m_s / std::cos(alpha);
+  spec.operating_point.alpha_shaft_rad = alpha;
+  spec.radius_m = rot.radius_m;
+  spec.tip_speed_m_s = rot.tip_speed_m_s;
+  spec.thrust_value = ct_s;
+  spec.solidity = rot.solidity;
+  spec.initial = {0.1, 0.0, 0.0};
+  TrimOptions opt;
+  opt.tolerance = 1e-12;
+  const TrimResult plain = trim_wind_tunnel(analytic(rot), spec, opt);
+  ASSERT_TRUE(plain.converged) << plain.message;
+
+  const double CT = ct_s * rot.solidity, sa = rot.solidity * rot.lift_slope;
+  const double lam = inflow::uniform_momentum(CT, mu, mu * std::tan(alpha)).lambda;
+  const double m2 = mu * mu, k = 1.0 + 1.5 * m2;
+  const double theta0 = (CT / sa + lam / 4.0 - mu * (2.0 * mu * lam) / (4.0 * k)) /
+                        (k / 6.0 - mu * (8.0 * mu / 3.0) / (4.0 * k));
+  const double theta1s = -(8.0 * mu / 3.0 * theta0 - 2.0 * mu * lam) / k;
+  const double beta0 = 12.0 / 1.21 * (theta0 / 8.0 * (1.0 + m2) + mu * theta1s / 6.0 - lam / 6.0);
+  const double theta1c = (4.0 * mu / 3.0) * beta0 / (1.0 + 0.5 * m2);
+
+  FirstHarmonicRotor off = rot;
+  off.lock_number *= 0.8;
+  off.lift_slope *= 1.1;
+  off.flap_frequency_per_rev = 1.04;
+  for (int mode = 1; mode <= 3; ++mode) {
+    TrimOptions o = opt;
+    o.approximation = off;
+    o.guess_from_first_harmonic = (mode & 1) != 0;
+    o.jacobian_from_first_harmonic = (mode & 2) != 0;
+    const TrimResult t = trim_wind_tunnel(analytic(rot), spec, o);
+    ASSERT_TRUE(t.converged) << "mode " << mode << ": " << t.message;
+    EXPECT_NEAR(t.controls.theta0_rad, theta0, 1e-8) << "mode " << mode;
+    EXPECT_NEAR(t.controls.theta1c_rad, theta1c, 1e-8) << "mode " << mode;
+    EXPECT_NEAR(t.controls.theta1s_rad, theta1s, 1e-8) << "mode " << mode;
+    EXPECT_LE(t.residual_norm, 1e-12);
+  }
+  TrimOptions exact = opt;
+  exact.approximation = rot;
+  const TrimResult e = trim_wind_tunnel(analytic(rot), spec, exact);
+  ASSERT_TRUE(e.converged) << e.message;
+  EXPECT_EQ(e.evaluations, 1);
+  EXPECT_NEAR(e.controls.theta0_rad, theta0, 1e-8);
+}
+
+// The same for free flight (5 × 5 with side force) at μ = 0.3: with a 20 % wrong Lock number
+// and ν_β = 1.15 instead of 1.1 in the approximation, the trim agrees with the plain trim
+// (both converged to 1e-11 on the scaled residuals) to 1e-8 rad.
+TEST(FreeFlightTrim, FirstHarmonicApproximationKeepsTheAnswer) {
+  const auto rot = seed004_rotor();
+  auto spec = seed004_vehicle(rot, 0.3);
+  spec.lateral = true;
+  TrimOptions opt;
+  opt.tolerance = 1e-11;
+  const TrimResult plain = trim_free_flight(analytic(rot), spec, opt);
+  ASSERT_TRUE(plain.converged) << plain.message;
+  FirstHarmonicRotor off = rot;
+  off.lock_number *= 1.2;
+  off.flap_frequency_per_rev = 1.15;
+  opt.approximation = off;
+  const TrimResult t = trim_free_flight(analytic(rot), spec, opt);
+  ASSERT_TRUE(t.converged) << t.message;
+  EXPECT_NEAR(t.controls.theta0_rad, plain.controls.theta0_rad, 1e-8);
+  EXPECT_NEAR(t.controls.theta1c_rad, plain.controls.theta1c_rad, 1e-8);
+  EXPECT_NEAR(t.controls.theta1s_rad, plain.controls.theta1s_rad, 1e-8);
+  EXPECT_NEAR(t.alpha_shaft_rad, plain.alpha_shaft_rad, 1e-8);
+  EXPECT_NEAR(t.phi_shaft_rad, plain.phi_shaft_rad, 1e-8);
+}
+
+// first_harmonic_approximation reads the seed 004 Table 1 rotor back from a blade-element model
+// built from it (σ = 0.1, a = 2π, C_d0 = 0.0079, γ = 12, ν_β = 1.1; −8° linear twist added).
+TEST(FirstHarmonicRotor, ApproximationOfARotorModel) {
+  rotor::RotorSpec s;
+  s.num_blades = 4;
+  s.radius_m = 5.0;
+  s.rotor_speed_rad_s = 40.0;
+  s.chord_root_m = 0.1 * kPi * 5.0 / 4.0;  // σ = N c / (π R) = 0.1
+  s.linear_twist_rad = -8.0 * kPi / 180.0;
+  airfoil::LinearAirfoilParams p;
+  p.lift_slope_per_rad = 2.0 * kPi;
+  p.cd0 = 0.0079;
+  s.airfoils = airfoil::SpanwiseAirfoils(std::make_shared<airfoil::LinearAirfoil>(p));
+  s.mass_input = rotor::MassInput::kLockNumber;
+  s.lock_number = 12.0;
+  s.lock_density_kg_m3 = 1.225;
+  s.flap_frequency_per_rev = 1.1;
+  for (bool linear : {true, false}) {
+    s.aero.linear_lift = linear;
+    const rotor::RotorModel m(s);
+    const FirstHarmonicRotor fh = first_harmonic_approximation(m, 1.225);
+    EXPECT_EQ(fh.num_blades, 4);
+    EXPECT_DOUBLE_EQ(fh.radius_m, 5.0);
+    EXPECT_DOUBLE_EQ(fh.tip_speed_m_s, 200.0);
+    EXPECT_NEAR(fh.solidity, 0.1, 1e-12);
+    EXPECT_NEAR(fh.lift_slope, 2.0 * kPi, 1e-9);
+    EXPECT_NEAR(fh.cd0, 0.0079, 1e-12);
+    EXPECT_NEAR(fh.lock_number, 12.0, 1e-9);
+    EXPECT_NEAR(fh.flap_frequency_per_rev, 1.1, 1e-9);
+    EXPECT_NEAR(fh.twist_rad, -8.0 * kPi / 180.0, 1e-9);
+  }
+  EXPECT_THROW(first_harmonic_approximation(rotor::RotorModel(s), 0.0), InputError);
 }
 
 TEST(Trim, BadInputThrows) {

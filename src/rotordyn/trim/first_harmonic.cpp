@@ -163,4 +163,40 @@ rotor::RotorEvaluation evaluate_first_harmonic(const FirstHarmonicRotor& rotor,
   return e;
 }
 
+FirstHarmonicRotor first_harmonic_approximation(const rotor::RotorModel& model,
+                                                double density_kg_m3, double speed_of_sound_m_s) {
+  if (!(density_kg_m3 > 0.0) || !(speed_of_sound_m_s > 0.0)) {
+    bad("first-harmonic approximation: density and speed of sound must be > 0");
+  }
+  const rotor::RotorSpec& spec = model.spec();
+  FirstHarmonicRotor fh;
+  fh.num_blades = model.num_blades();
+  fh.radius_m = model.radius_m();
+  fh.tip_speed_m_s = model.tip_speed_m_s();
+  fh.solidity = model.solidity();
+  const double mach75 = 0.75 * fh.tip_speed_m_s / speed_of_sound_m_s;
+  if (spec.aero.linear_lift && !model.linear_sections().empty()) {
+    // Linear-lift model: a and C_d0 of the station nearest 0.75R.
+    const auto& x = model.station_r_over_R();
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < x.size(); ++i) {
+      if (std::abs(x[i] - 0.75) < std::abs(x[k] - 0.75)) k = i;
+    }
+    fh.lift_slope = model.linear_sections()[k].a;
+    fh.cd0 = model.linear_sections()[k].cd0;
+  } else {
+    fh.lift_slope = spec.airfoils.lift_slope_per_rad(0.75, mach75);
+    fh.cd0 = std::max(spec.airfoils.evaluate(0.75, 0.0, mach75).cd, 0.0);
+  }
+  fh.lock_number = model.lock_number(density_kg_m3);
+  fh.flap_frequency_per_rev = model.flap_frequency_per_rev();
+  const auto& x = model.station_r_over_R();
+  const auto& tw = model.station_twist_rad();
+  fh.twist_rad = x.size() >= 2 && x.back() > x.front()
+                     ? (tw.back() - tw.front()) / (x.back() - x.front())
+                     : 0.0;
+  fh.kappa = spec.induced_power_factor;
+  return fh;
+}
+
 }  // namespace rotordyn::trim

@@ -6,6 +6,7 @@
 // model of seed 004 and an exact evaluator for testing the trim algorithms.
 #pragma once
 
+#include "rotordyn/rotor/rotor.hpp"
 #include "rotordyn/rotor/solution.hpp"
 
 namespace rotordyn::trim {
@@ -46,5 +47,14 @@ FirstHarmonicState first_harmonic_state(const FirstHarmonicRotor& rotor, double 
 rotor::RotorEvaluation evaluate_first_harmonic(const FirstHarmonicRotor& rotor,
                                                const rotor::OperatingPoint& op,
                                                const rotor::Controls& controls);
+
+/// First-harmonic approximation of a blade-element rotor, for the trim's first guess and initial
+/// Jacobian (TrimOptions::approximation; docs/theory/trim.md, "Solver cost"): N, R, ΩR, σ of
+/// the model; a and C_d0 of the airfoil at 0.75R (α = 0, the Mach number of 0.75ΩR at
+/// `speed_of_sound_m_s`); γ at `density_kg_m3`; ν_β of the model (hinge offset and spring);
+/// twist θ_tw = slope of the station twist between the first and last station; κ of the model.
+FirstHarmonicRotor first_harmonic_approximation(const rotor::RotorModel& model,
+                                                double density_kg_m3,
+                                                double speed_of_sound_m_s = 340.294);
 
 }  // namespace rotordyn::trim

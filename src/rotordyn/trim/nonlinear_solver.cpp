@@ -49,6 +49,12 @@ SolverResult solve_nonlinear(const ResidualFunction& F, const Eigen::VectorXd& x
   }
   const Eigen::VectorXd s = scales_or_ones(opt.unknown_scale, n, "unknown_scale");
   const Eigen::VectorXd w = scales_or_ones(opt.residual_scale, n, "residual_scale");
+  const bool given_jacobian = opt.initial_jacobian.size() > 0;
+  if (given_jacobian && (opt.initial_jacobian.rows() != n || opt.initial_jacobian.cols() != n ||
+                         !opt.initial_jacobian.allFinite())) {
+    bad_option(fmt::format("initial_jacobian must be a finite {} x {} matrix (got {} x {})", n, n,
+                           opt.initial_jacobian.rows(), opt.initial_jacobian.cols()));
+  }
   const int max_evaluations = opt.max_evaluations > 0
                                   ? opt.max_evaluations
                                   : 10 * static_cast<int>(n + 1) * opt.max_iterations;
@@ -102,9 +108,15 @@ SolverResult solve_nonlinear(const ResidualFunction& F, const Eigen::VectorXd& x
     ++res.jacobian_evaluations;
     return true;
   };
-  if (!fd_jacobian()) return finish(false, "the Jacobian could not be evaluated at the start");
-
-  bool fresh = true;  // J is a finite-difference Jacobian at x (no Broyden updates since)
+  // J is a finite-difference Jacobian at x (no Broyden updates since); a given approximate
+  // Jacobian counts as updated, so that the first failed step replaces it by differences.
+  bool fresh = !given_jacobian;
+  if (given_jacobian) {
+    // Scaled form ∂g_i/∂z_j = (∂r_i/∂x_j) s_j / w_i.
+    J = w.cwiseInverse().asDiagonal() * opt.initial_jacobian * s.asDiagonal();
+  } else if (!fd_jacobian()) {
+    return finish(false, "the Jacobian could not be evaluated at the start");
+  }
   int updates = 0;
   double lm = 0.0;  // Marquardt parameter; 0 = plain (quasi-)Newton step
   Eigen::VectorXd x_trial(n), g_trial(n), dz(n);

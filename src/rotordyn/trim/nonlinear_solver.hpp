@@ -38,6 +38,11 @@ struct SolverOptions {
   double lm_initial = 1e-3;
   /// Failed trial steps allowed within one iteration before the solver gives up.
   int max_step_attempts = 12;
+  /// Approximate Jacobian ∂r_i/∂x_j at x0 in unscaled units (n × n; empty: none). When given,
+  /// the solver starts Broyden from it instead of n forward-difference evaluations, and forms
+  /// the finite-difference Jacobian only when a step with it fails (docs/theory/trim.md,
+  /// "Solver cost").
+  Eigen::MatrixXd initial_jacobian;
 };
 
 /// One accepted iterate (iteration 0 is the initial guess).

@@ -51,6 +51,38 @@ SolverOptions solver_options(const TrimOptions& o, std::vector<double> unknown_s
   return s;
 }
 
+/// First guess and initial Jacobian from the first-harmonic approximation (docs/theory/trim.md,
+/// "Solver cost"): the analytic trim from x0 and its forward-difference Jacobian there, in the
+/// unscaled units SolverOptions::initial_jacobian expects. `approx` maps the unknowns to the
+/// residuals of the analytic rotor.
+void start_from_approximation(const TrimOptions& o, const ResidualFunction& approx,
+                              Eigen::VectorXd& x0, SolverOptions& so) {
+  if (!o.approximation) return;
+  if (o.guess_from_first_harmonic) {
+    try {
+      const SolverResult a = solve_nonlinear(approx, x0, so);
+      if (a.converged) x0 = a.x;
+    } catch (const ConvergenceError&) {
+      // The analytic rotor cannot be evaluated at x0: keep the caller's guess.
+    }
+  }
+  if (!o.jacobian_from_first_harmonic) return;
+  const Eigen::Index n = x0.size();
+  Eigen::VectorXd r0(n), rp(n);
+  if (!approx(x0, r0) || !r0.allFinite()) return;
+  Eigen::MatrixXd J(n, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double sj =
+        so.unknown_scale.empty() ? 1.0 : so.unknown_scale[static_cast<std::size_t>(j)];
+    const double h = so.fd_relative_step * std::max(std::abs(x0[j]), sj);
+    Eigen::VectorXd xp = x0;
+    xp[j] += h;
+    if (!approx(xp, rp) || !rp.allFinite()) return;
+    J.col(j) = (rp - r0) / h;
+  }
+  so.initial_jacobian = J;
+}
+
 void check_options(const TrimOptions& o) {
   if (o.method != "newton-broyden" && o.method != "seed001-thrust-moment") {
     bad(fmt::format("unknown trim method '{}' (expected newton-broyden or seed001-thrust-moment)",
@@ -152,13 +184,7 @@ TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrim
   const std::vector<double> rscale = {thrust_scale, zero_flap ? 1.0 : moment_scale,
                                       zero_flap ? 1.0 : moment_scale};
 
-  EvaluationLog log;
-  int evaluations = 0;
-  auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
-    const rotor::Controls u{x[0], x[1], x[2]};
-    ++evaluations;
-    rotor::RotorEvaluation e = evaluate(spec.operating_point, u);
-    if (!finite(e)) return false;
+  auto residual_of = [&](const rotor::RotorEvaluation& e, Eigen::VectorXd& r) {
     r.resize(3);
     r[0] = e.CT / sigma - spec.thrust_value;
     if (zero_flap) {
@@ -168,15 +194,35 @@ TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrim
       r[1] = e.hub_mean.My_Nm - spec.pitch_moment_Nm;
       r[2] = -e.hub_mean.Mx_Nm - spec.roll_moment_Nm;
     }
+  };
+  EvaluationLog log;
+  int evaluations = 0;
+  auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    const rotor::Controls u{x[0], x[1], x[2]};
+    ++evaluations;
+    rotor::RotorEvaluation e = evaluate(spec.operating_point, u);
+    if (!finite(e)) return false;
+    residual_of(e, r);
     log.entries.emplace_back(x, e);
     return true;
   };
   Eigen::VectorXd x0(3);
   x0 << spec.initial.theta0_rad, spec.initial.theta1c_rad, spec.initial.theta1s_rad;
   const double cs = options.control_scale_rad;
+  SolverOptions so = solver_options(options, {cs, cs, cs}, rscale);
+  if (options.approximation) {
+    auto approx = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+      const rotor::RotorEvaluation e = evaluate_first_harmonic(
+          *options.approximation, spec.operating_point, rotor::Controls{x[0], x[1], x[2]});
+      if (!finite(e)) return false;
+      residual_of(e, r);
+      return true;
+    };
+    start_from_approximation(options, approx, x0, so);
+  }
   SolverResult sol;
   try {
-    sol = solve_nonlinear(residual, x0, solver_options(options, {cs, cs, cs}, rscale));
+    sol = solve_nonlinear(residual, x0, so);
   } catch (const ConvergenceError& e) {
     res.message = e.what();
     res.controls = spec.initial;
@@ -269,13 +315,8 @@ TrimResult trim_free_flight(const RotorEvaluator& evaluate, const FreeFlightTrim
     op.speed_of_sound_m_s = spec.speed_of_sound_m_s;
     return op;
   };
-  EvaluationLog log;
-  int evaluations = 0;
-  auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
-    const rotor::OperatingPoint op = op_of(x);
-    ++evaluations;
-    const rotor::RotorEvaluation e = evaluate(op, rotor::Controls{x[0], x[1], x[2]});
-    if (!finite(e)) return false;
+  auto residual_of = [&](const rotor::RotorEvaluation& e, const rotor::OperatingPoint& op,
+                         Eigen::VectorXd& r) {
     const VehicleBalance b = vehicle_balance(spec, e, op.alpha_shaft_rad, op.phi_shaft_rad);
     r.resize(n);
     r[0] = b.force_z_N;
@@ -283,6 +324,15 @@ TrimResult trim_free_flight(const RotorEvaluator& evaluate, const FreeFlightTrim
     r[2] = b.moment_y_Nm;
     r[3] = b.moment_x_Nm;
     if (spec.lateral) r[4] = b.force_y_N;
+  };
+  EvaluationLog log;
+  int evaluations = 0;
+  auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    const rotor::OperatingPoint op = op_of(x);
+    ++evaluations;
+    const rotor::RotorEvaluation e = evaluate(op, rotor::Controls{x[0], x[1], x[2]});
+    if (!finite(e)) return false;
+    residual_of(e, op, r);
     log.entries.emplace_back(x, e);
     return true;
   };
@@ -295,9 +345,21 @@ TrimResult trim_free_flight(const RotorEvaluator& evaluate, const FreeFlightTrim
   // Start-up attitude (seed 001 Eq. 1 with D_R = 0) unless one is given.
   x0[3] = spec.initial_alpha_shaft_rad != 0.0 ? spec.initial_alpha_shaft_rad : std::atan(D / W);
   if (spec.lateral) x0[4] = 0.0;
+  SolverOptions so = solver_options(options, xscale, rscale);
+  if (options.approximation) {
+    auto approx = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+      const rotor::OperatingPoint op = op_of(x);
+      const rotor::RotorEvaluation e =
+          evaluate_first_harmonic(*options.approximation, op, rotor::Controls{x[0], x[1], x[2]});
+      if (!finite(e)) return false;
+      residual_of(e, op, r);
+      return true;
+    };
+    start_from_approximation(options, approx, x0, so);
+  }
   SolverResult sol;
   try {
-    sol = solve_nonlinear(residual, x0, solver_options(options, xscale, rscale));
+    sol = solve_nonlinear(residual, x0, so);
   } catch (const ConvergenceError& e) {
     res.message = e.what();
     res.controls = spec.initial;

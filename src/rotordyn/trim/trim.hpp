@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rotordyn/rotor/solution.hpp"
+#include "rotordyn/trim/first_harmonic.hpp"
 #include "rotordyn/trim/nonlinear_solver.hpp"
 
 namespace rotordyn::trim {
@@ -40,6 +41,14 @@ struct TrimOptions {
   double fd_relative_step = 1e-6;  ///< forward-difference step relative to max(|x|, scale)
   int refresh_every = 0;  ///< Jacobian refresh after this many Broyden updates (0: on failure)
   double control_scale_rad = 0.1;  ///< typical magnitude of the angle unknowns
+  /// Cheap analytic model of the same rotor (e.g. first_harmonic_approximation(model, ρ)); when
+  /// given, the Newton–Broyden trim first solves the first-harmonic trim (microseconds) and
+  /// starts there, and starts Broyden from the first-harmonic Jacobian instead of finite
+  /// differences of the rotor (docs/theory/trim.md, "Solver cost"). The converged point and the
+  /// tolerance are those of the real rotor; the approximation only changes the path.
+  std::optional<FirstHarmonicRotor> approximation;
+  bool guess_from_first_harmonic = true;     ///< with `approximation`: start at its trim
+  bool jacobian_from_first_harmonic = true;  ///< with `approximation`: its Jacobian first
 };
 
 struct NamedResidual {
