@@ -161,6 +161,15 @@ double airload_sweeps(Run run) {
   return static_cast<double>(counter->calls()) / (model.radial_stations() * model.azimuth_steps());
 }
 
+// The trim options the program uses (src/rotordyn/app/analysis.cpp): the first-harmonic
+// approximation of the rotor gives the starting controls and the initial Jacobian.
+trim::TrimOptions program_options(const rotor::RotorModel& model, double density_kg_m3,
+                                  double speed_of_sound_m_s) {
+  trim::TrimOptions o;
+  o.approximation = trim::first_harmonic_approximation(model, density_kg_m3, speed_of_sound_m_s);
+  return o;
+}
+
 void BM_WindTunnelTrim_C81_4Blades_24x36(benchmark::State& state) {
   const rotor::RotorModel model(articulated_spec());
   rotor::Workspace ws(model);
@@ -172,7 +181,9 @@ void BM_WindTunnelTrim_C81_4Blades_24x36(benchmark::State& state) {
   trim::TrimResult t;
   for (auto _ : state) {
     ws.reset();
-    t = trim::trim_wind_tunnel(eval, spec);
+    t = trim::trim_wind_tunnel(eval, spec,
+                               program_options(model, spec.operating_point.density_kg_m3,
+                                               spec.operating_point.speed_of_sound_m_s));
     benchmark::DoNotOptimize(t.controls);
   }
   report(state, t);
@@ -182,7 +193,9 @@ void BM_WindTunnelTrim_C81_4Blades_24x36(benchmark::State& state) {
             [&](const rotor::OperatingPoint& op, const rotor::Controls& c) {
               return rotor::evaluate(m, op, c, ro, w);
             },
-            wind_tunnel_spec(m));
+            wind_tunnel_spec(m),
+            program_options(m, wind_tunnel_spec(m).operating_point.density_kg_m3,
+                            wind_tunnel_spec(m).operating_point.speed_of_sound_m_s));
       });
 }
 BENCHMARK(BM_WindTunnelTrim_C81_4Blades_24x36)->Unit(benchmark::kMillisecond);
@@ -198,7 +211,8 @@ void BM_FreeFlightTrim_C81_Articulated_24x36(benchmark::State& state) {
   trim::TrimResult t;
   for (auto _ : state) {
     ws.reset();
-    t = trim::trim_free_flight(eval, spec);
+    t = trim::trim_free_flight(eval, spec,
+                               program_options(model, spec.density_kg_m3, spec.speed_of_sound_m_s));
     benchmark::DoNotOptimize(t.controls);
   }
   report(state, t);
@@ -208,7 +222,9 @@ void BM_FreeFlightTrim_C81_Articulated_24x36(benchmark::State& state) {
             [&](const rotor::OperatingPoint& op, const rotor::Controls& c) {
               return rotor::evaluate(m, op, c, ro, w);
             },
-            articulated_free_flight(m));
+            articulated_free_flight(m),
+            program_options(m, articulated_free_flight(m).density_kg_m3,
+                            articulated_free_flight(m).speed_of_sound_m_s));
       });
 }
 BENCHMARK(BM_FreeFlightTrim_C81_Articulated_24x36)->Unit(benchmark::kMillisecond);
@@ -224,7 +240,8 @@ void BM_FreeFlightTrim_Seed004_Mu03_24x36(benchmark::State& state) {
   trim::TrimResult t;
   for (auto _ : state) {
     ws.reset();
-    t = trim::trim_free_flight(eval, spec);
+    t = trim::trim_free_flight(eval, spec,
+                               program_options(model, spec.density_kg_m3, spec.speed_of_sound_m_s));
     benchmark::DoNotOptimize(t.controls);
   }
   report(state, t);

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "rotordyn/trim/first_harmonic.hpp"
 #include "rotordyn/trim/seed001.hpp"
 
 namespace rotordyn::app {
@@ -77,6 +78,11 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
     };
     const double R = s.rotor.radius_m, tip = model.tip_speed_m_s();
     if (progress) *progress << "rotordyn: trimming (" << s.trim.options.method << ")...\n";
+    // The first-harmonic approximation of this rotor starts the trim and gives its initial
+    // Jacobian (docs/theory/trim.md, "Solver cost"); the answer is the full model's.
+    trim::TrimOptions trim_options = s.trim.options;
+    trim_options.approximation = trim::first_harmonic_approximation(
+        model, s.atmosphere.density_kg_m3, s.atmosphere.speed_of_sound_m_s);
     if (s.trim.kind == spec::TrimSpec::Kind::kWindTunnel) {
       trim::WindTunnelTrimSpec w;
       w.operating_point = out.operating_point;
@@ -97,7 +103,7 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
             CT * out.operating_point.density_kg_m3 * model.disk_area_m2() * tip * tip;
         w.seed001 = trim::seed001_problem(model, out.operating_point, thrust_N);
       }
-      out.trim = trim::trim_wind_tunnel(evaluator, w, s.trim.options);
+      out.trim = trim::trim_wind_tunnel(evaluator, w, trim_options);
     } else {
       trim::FreeFlightTrimSpec f;
       f.helicopter = s.airframe.helicopter;
@@ -109,7 +115,7 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
       f.lateral = s.trim.lateral;
       f.initial = s.trim.initial;
       f.initial_alpha_shaft_rad = s.trim.initial_alpha_shaft_rad.value_or(0.0);
-      out.trim = trim::trim_free_flight(evaluator, f, s.trim.options);
+      out.trim = trim::trim_free_flight(evaluator, f, trim_options);
       out.operating_point.alpha_shaft_rad = out.trim->alpha_shaft_rad;
       out.operating_point.phi_shaft_rad = out.trim->phi_shaft_rad;
     }
