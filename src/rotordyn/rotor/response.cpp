@@ -569,7 +569,10 @@ RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Con
     ho.tolerance = opt.tolerance;
     ho.max_iterations = opt.max_iterations;
     ho.jacobian_reuse_ratio = 0.25;
-    ho.refresh_jacobian_at_solution = opt.warm_start;
+    // No Jacobian refresh at the converged solution: inside a trim the next call starts close
+    // by, and the refresh (one Jacobian, 3 sweeps) costs more than it saves there (bench_trim:
+    // 29 -> 26 sweeps per wind-tunnel trim).
+    ho.refresh_jacobian_at_solution = false;
     Eigen::VectorXd p0(sys.parameter_dimension());
     if (p0.size() > 0) p0(0) = lam_i;
     periodic::ConstrainedSolution cs =
