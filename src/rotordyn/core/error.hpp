@@ -2,8 +2,10 @@
 // (docs/results.md, "Exit status"): InputError -> 2, ConvergenceError -> 1, others -> 3.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace rotordyn {
 
@@ -30,6 +32,11 @@ class InputError : public std::runtime_error {
 
 /// Formats "file:line:column: key 'a.b': detail" (parts that are unknown are left out).
 std::string format_location_message(const SourceLocation& where, const std::string& detail);
+
+/// `text` in double quotes for an error message: quotes and backslashes escaped, control
+/// characters as \xNN, cut after `max_shown` characters with "...".
+std::string quote_for_message(std::string_view text,
+                              std::size_t max_shown = static_cast<std::size_t>(-1));
 
 /// A numerical analysis ran but did not converge. Exit status 1. Analyses that can return
 /// a best iterate prefer to return it flagged `converged = false`; this exception is for

@@ -92,19 +92,7 @@ std::string_view trim(std::string_view s) {
 }
 
 std::string quoted(std::string_view text) {
-  std::string out = "\"";
-  for (char c : text) {
-    const auto uc = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (uc < 0x20 || uc == 0x7f) {
-      out += fmt::format("\\x{:02x}", uc);
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+  return quote_for_message(text);
 }
 
 // Only these characters reach the UDUNITS parser: ASCII letters, digits, the operators of

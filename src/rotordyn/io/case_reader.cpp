@@ -83,25 +83,7 @@ std::string child_path(const std::string& parent, std::string_view key) {
 }
 
 std::string quote(std::string_view text) {
-  constexpr std::size_t kMaxShown = 80;
-  std::string out = "\"";
-  std::size_t shown = 0;
-  for (char c : text) {
-    if (++shown > kMaxShown) {
-      out += "...";
-      break;
-    }
-    const auto uc = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (uc < 0x20 || uc == 0x7f) {
-      out += fmt::format("\\x{:02x}", uc);
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+  return quote_for_message(text, 80);
 }
 
 std::string what_is(const CaseNode& n) {
@@ -864,7 +846,9 @@ const std::string kAngleExpected = "an angle (e.g. \"8 deg\" or \"0.14 rad\")";
 
 // A key written with no value ("mu:" or "mu: null") counts as absent, so that an overlay
 // can remove a value it inherits through `extends` (docs/case-files.md).
-bool Section::has(std::string_view key) const { return given(look(*file_, path_, key)); }
+bool Section::has(std::string_view key) const {
+  return given(look(*file_, path_, key));
+}
 
 std::vector<std::string> Section::keys() const {
   auto& st = file_->impl().state(path_);
