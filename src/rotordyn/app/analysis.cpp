@@ -67,6 +67,7 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
   const rotor::RotorModel model(s.rotor);
   rotor::Workspace workspace(model);
   CaseOutcome out;
+  out.solidity = model.solidity();
   out.operating_point = operating_point(s);
   rotor::Controls controls = s.controls;
 
@@ -141,7 +142,6 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
   j["case"] = s.understood;
   j["converged"] = o.converged;
   const rotor::RotorResponse& r = o.response;
-  const double sigma_solidity = rotor::RotorModel(s.rotor).solidity();
 
   const rotor::Controls& c = o.trim ? o.trim->controls : s.controls;
   nlohmann::json controls_deg = {{"theta0", c.theta0_rad * kDeg},
@@ -199,7 +199,7 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
     tj["torque_Nm"] = r.torque_Nm;
     tj["thrust_N"] = r.thrust_N;
     tj["CT"] = r.CT;
-    tj["CT_over_sigma"] = r.CT / sigma_solidity;
+    tj["CT_over_sigma"] = r.CT / o.solidity;
     j["trim"] = tj;
 
     io::CsvTable hist({{"iteration", "-"},

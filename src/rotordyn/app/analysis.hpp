@@ -20,6 +20,7 @@ struct CaseOutcome {
   std::optional<trim::TrimResult> trim;
   rotor::RotorResponse response;  ///< at the trimmed (or given) controls
   rotor::OperatingPoint operating_point;
+  double solidity = 0.0;  ///< σ of the rotor model (for C_T/σ)
 };
 
 /// Runs the analyses of `spec` (trim and/or response). Progress on `progress` (may be null).
