@@ -38,6 +38,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_path(UDUNITS2_INCLUDE_DIR udunits2.h PATH_SUFFIXES udunits2 REQUIRED)
 find_library(UDUNITS2_LIBRARY udunits2 REQUIRED)
+# SUNDIALS 6 (libsundials-dev): CVODE/ARKODE adaptive integrators for the periodic solvers.
+find_package(SUNDIALS 6 CONFIG REQUIRED)
 
 # ---- the library: one static library per module folder src/rotordyn/<module>/ -------------
 # (non-recursive). Dependencies follow docs/architecture.md; a module only sees the modules
@@ -53,7 +55,11 @@ set(ROTORDYN_MODULE_DEPS
   "trim:rotor,periodic"
   "io:core"
   "spec:io,atmosphere,airfoil,inflow,blade,rotor,trim"
-  "app:spec,io,trim,rotor,airfoil,atmosphere")
+  "app:spec,io,trim,rotor,airfoil,atmosphere,blade,periodic")
+# External libraries a module needs beyond the common set (Eigen, yaml-cpp, json, fmt, CLI11,
+# UDUNITS-2).
+set(ROTORDYN_EXTERNAL_periodic SUNDIALS::cvode_shared SUNDIALS::arkode_shared
+    SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 set(ROTORDYN_MODULES "")
 foreach(entry ${ROTORDYN_MODULE_DEPS})
   string(REPLACE ":" ";" parts "${entry}")
@@ -76,7 +82,7 @@ foreach(entry ${ROTORDYN_MODULE_DEPS})
   endif()
   target_include_directories(rotordyn_${mod} ${kind} ${PROJECT_SOURCE_DIR}/src ${UDUNITS2_INCLUDE_DIR})
   target_link_libraries(rotordyn_${mod} ${kind} Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
-                        fmt::fmt CLI11::CLI11 ${UDUNITS2_LIBRARY})
+                        fmt::fmt CLI11::CLI11 ${UDUNITS2_LIBRARY} ${ROTORDYN_EXTERNAL_${mod}})
   target_compile_definitions(rotordyn_${mod} ${kind}
     ROTORDYN_VERSION="${PROJECT_VERSION}" ROTORDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   foreach(d ${deps})

@@ -10,6 +10,7 @@ PACKAGES=(
   clang-format
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libudunits2-dev udunits-bin
+  libsundials-dev                   # CVODE / ARKODE (periodic solvers)
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy
 )
