@@ -200,6 +200,39 @@ void BM_WindTunnelTrim_C81_4Blades_24x36(benchmark::State& state) {
 }
 BENCHMARK(BM_WindTunnelTrim_C81_4Blades_24x36)->Unit(benchmark::kMillisecond);
 
+// The same wind-tunnel trim by the simultaneous harmonic-balance method (controls, inflow and
+// blade harmonics in one Newton iteration; docs/theory/trim.md), as `trim.method:
+// harmonic-balance` runs it. Issue 5 target: ≤ 0.5 ms.
+void BM_WindTunnelTrim_HarmonicBalance_C81_4Blades_24x36(benchmark::State& state) {
+  const rotor::RotorModel model(articulated_spec());
+  rotor::Workspace ws(model);
+  const rotor::ResponseOptions ro;
+  const trim::RotorEvaluator eval = [&](const rotor::OperatingPoint& op, const rotor::Controls& c) {
+    return rotor::evaluate(model, op, c, ro, ws);
+  };
+  const trim::CoupledTrimSolver coupled = [&](const rotor::OperatingPoint& op,
+                                              const rotor::Controls& c0,
+                                              const rotor::CoupledTrimTargets& targets) {
+    return rotor::solve_coupled_trim(model, op, c0, targets, ro, ws);
+  };
+  const trim::WindTunnelTrimSpec spec = wind_tunnel_spec(model);
+  trim::TrimOptions options = program_options(model, spec.operating_point.density_kg_m3,
+                                              spec.operating_point.speed_of_sound_m_s);
+  options.method = "harmonic-balance";
+  trim::TrimResult t;
+  long evaluations = 0;
+  for (auto _ : state) {
+    ws.reset();
+    const long before = ws.azimuth_evaluations();
+    t = trim::trim_wind_tunnel(eval, spec, options, coupled);
+    evaluations = ws.azimuth_evaluations() - before;
+    benchmark::DoNotOptimize(t.controls);
+  }
+  report(state, t);
+  state.counters["airload_sweeps"] = static_cast<double>(evaluations) / model.azimuth_steps();
+}
+BENCHMARK(BM_WindTunnelTrim_HarmonicBalance_C81_4Blades_24x36)->Unit(benchmark::kMillisecond);
+
 void BM_FreeFlightTrim_C81_Articulated_24x36(benchmark::State& state) {
   const rotor::RotorModel model(articulated_spec());
   rotor::Workspace ws(model);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "rotordyn/core/error.hpp"
@@ -92,6 +93,39 @@ TEST(HarmonicBalance, AgreesWithTimeMarchingOnNonlinearPeriodicSystem) {
   const PeriodicSolution c = solve_harmonic_balance(d, h, {}, cache);
   ASSERT_TRUE(c.converged);
   EXPECT_NEAR((c.series.coefficients - a.series.coefficients).cwiseAbs().maxCoeff(), 0.0, 1e-11);
+}
+
+// Broyden updates between fresh Jacobians (Kelley 1995, Algorithm brsol): from a cold start
+// with the Jacobian of the zero iterate kept as long as the residual contracts at all
+// (reuse ratio 0.99), the iteration must reach the full-Newton solution, in fewer iterations
+// than the same modified Newton without updates (superlinear against linear convergence) and
+// with no more Jacobians.
+TEST(HarmonicBalance, BroydenUpdatesAccelerateModifiedNewton) {
+  DuffingMathieu d;
+  HarmonicBalanceOptions full;
+  full.harmonics = 12;
+  full.tolerance = 1e-12;
+  full.max_iterations = 200;
+  const PeriodicSolution ref = solve_harmonic_balance(d, full, {});
+  ASSERT_TRUE(ref.converged);
+  HarmonicBalanceOptions modified = full;
+  modified.jacobian_reuse_ratio = 0.99;
+  HarmonicBalanceOptions broyden = modified;
+  broyden.broyden_updates = true;
+  HarmonicBalanceCache c_mod, c_bro;
+  const PeriodicSolution a = solve_harmonic_balance(d, modified, {}, c_mod);
+  const PeriodicSolution b = solve_harmonic_balance(d, broyden, {}, c_bro);
+  ASSERT_TRUE(a.converged);
+  ASSERT_TRUE(b.converged);
+  EXPECT_LT((b.series.coefficients - ref.series.coefficients).cwiseAbs().maxCoeff(), 1e-11);
+  EXPECT_LT(b.iterations, a.iterations);
+  EXPECT_LE(c_bro.jacobian_evaluations, c_mod.jacobian_evaluations);
+  // The residual history is recorded: one entry before the first iteration and one after each.
+  ASSERT_EQ(b.residual_history.size(), static_cast<std::size_t>(b.iterations) + 1);
+  EXPECT_LE(b.residual_history.back(), full.tolerance);
+  std::printf(
+      "  Duffing-Mathieu H=12: modified Newton %d its / %d Jacobians, Broyden %d its / %d\n",
+      a.iterations, c_mod.jacobian_evaluations, b.iterations, c_bro.jacobian_evaluations);
 }
 
 // A sequence of nearby solves sharing one cache (as the rotor's trim evaluations do): the

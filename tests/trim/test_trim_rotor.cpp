@@ -480,5 +480,116 @@ TEST(TrimRotorFailure, BeyondStallDoesNotConverge) {
               t.message.c_str());
 }
 
+// ---- simultaneous harmonic-balance trim (docs/theory/trim.md) --------------------------------
+
+TrimResult trim_with(const rotor::RotorModel& model, rotor::Workspace& ws,
+                     const rotor::ResponseOptions& ro, const WindTunnelTrimSpec& w,
+                     const std::string& method, long* azimuth_evaluations,
+                     int max_iterations = 50) {
+  const RotorEvaluator eval = [&](const rotor::OperatingPoint& o, const rotor::Controls& u) {
+    return rotor::evaluate(model, o, u, ro, ws);
+  };
+  const CoupledTrimSolver coupled = [&](const rotor::OperatingPoint& o, const rotor::Controls& c0,
+                                        const rotor::CoupledTrimTargets& t) {
+    return rotor::solve_coupled_trim(model, o, c0, t, ro, ws);
+  };
+  TrimOptions opt;
+  opt.method = method;
+  opt.max_iterations = max_iterations;
+  opt.approximation = first_harmonic_approximation(model, w.operating_point.density_kg_m3,
+                                                   w.operating_point.speed_of_sound_m_s);
+  ws.reset();
+  const long before = ws.azimuth_evaluations();
+  TrimResult t = trim_wind_tunnel(eval, w, opt, coupled);
+  *azimuth_evaluations = ws.azimuth_evaluations() - before;
+  return t;
+}
+
+WindTunnelTrimSpec hsh_wind_tunnel(const rotor::RotorModel& model, MomentTarget target) {
+  WindTunnelTrimSpec w;
+  w.operating_point = hsh_150kt();
+  w.radius_m = model.radius_m();
+  w.tip_speed_m_s = model.tip_speed_m_s();
+  w.thrust_target = ThrustTarget::kCTOverSigma;
+  w.thrust_value = 0.08;
+  w.solidity = model.solidity();
+  w.moment_target = target;
+  if (target == MomentTarget::kHubMoments) {
+    w.pitch_moment_Nm = 2000.0;  // nose up
+    w.roll_moment_Nm = -1500.0;
+  }
+  w.initial = {10.0 / kDeg, 0.0, -8.0 / kDeg};
+  return w;
+}
+
+// The simultaneous trim solves the same equations as Newton–Broyden on converged responses, so
+// both must land on the same controls (to the trim tolerance 1e-8 on the scaled residuals →
+// about 1e-7 rad) for both moment targets and both rotation directions (the clockwise rotor is
+// solved mirrored, docs/conventions.md); and it must need fewer blade-equation evaluations
+// (the reason it exists: issue 3 speed, issue 5 "harmonic-balance trim").
+TEST(TrimRotorHarmonicBalance, AgreesWithNewtonBroydenAndIsCheaper) {
+  for (const auto rotation :
+       {rotor::RotationDirection::kCounterClockwise, rotor::RotationDirection::kClockwise}) {
+    rotor::RotorSpec spec = hsh_rotor_spec();
+    spec.rotation = rotation;
+    const rotor::RotorModel model(spec);
+    rotor::Workspace ws(model);
+    const rotor::ResponseOptions ro;
+    for (const MomentTarget target : {MomentTarget::kZeroFlapping, MomentTarget::kHubMoments}) {
+      const WindTunnelTrimSpec w = hsh_wind_tunnel(model, target);
+      long n_cost = 0, h_cost = 0;
+      const TrimResult n = trim_with(model, ws, ro, w, "newton-broyden", &n_cost);
+      const TrimResult h = trim_with(model, ws, ro, w, "harmonic-balance", &h_cost);
+      ASSERT_TRUE(n.converged) << n.message;
+      ASSERT_TRUE(h.converged) << h.message;
+      EXPECT_EQ(h.method, "harmonic-balance");
+      EXPECT_NEAR(h.controls.theta0_rad, n.controls.theta0_rad, 2e-7);
+      EXPECT_NEAR(h.controls.theta1c_rad, n.controls.theta1c_rad, 2e-7);
+      EXPECT_NEAR(h.controls.theta1s_rad, n.controls.theta1s_rad, 2e-7);
+      EXPECT_NEAR(h.rotor.CT / model.solidity(), 0.08, 1e-9);
+      if (target == MomentTarget::kZeroFlapping) {
+        EXPECT_LT(std::abs(h.rotor.beta1c_rad), 1e-9);
+        EXPECT_LT(std::abs(h.rotor.beta1s_rad), 1e-9);
+      } else {
+        EXPECT_NEAR(h.rotor.hub_mean.My_Nm, 2000.0, 1e-3);
+        EXPECT_NEAR(-h.rotor.hub_mean.Mx_Nm, -1500.0, 1e-3);
+      }
+      for (const NamedResidual& r : h.residuals) EXPECT_TRUE(r.converged) << r.name;
+      EXPECT_LT(h_cost, n_cost);
+      ASSERT_FALSE(h.history.empty());
+      EXPECT_LT(h.history.back().residual_norm, h.history.front().residual_norm);
+      std::printf("  hsh C_T/s 0.08 %s %s: newton-broyden %.1f sweeps, harmonic-balance %.1f\n",
+                  rotation == rotor::RotationDirection::kClockwise ? "cw" : "ccw",
+                  target == MomentTarget::kZeroFlapping ? "zero-flapping" : "hub-moments",
+                  n_cost / 36.0, h_cost / 36.0);
+    }
+  }
+}
+
+// Beyond stall (as TrimRotorFailure.BeyondStallDoesNotConverge): the simultaneous trim ends
+// with converged = false, its best finite iterate with the rotor solved there, finite
+// residuals; "auto" then falls back to Newton–Broyden, which fails too, and says both.
+TEST(TrimRotorHarmonicBalance, BeyondStallReportsBestIterate) {
+  const rotor::RotorModel model(hsh_rotor_spec());
+  rotor::Workspace ws(model);
+  const rotor::ResponseOptions ro;
+  WindTunnelTrimSpec w = hsh_wind_tunnel(model, MomentTarget::kZeroFlapping);
+  w.thrust_value = 0.3;
+  long cost = 0;
+  const TrimResult h = trim_with(model, ws, ro, w, "harmonic-balance", &cost, 15);
+  EXPECT_FALSE(h.converged);
+  EXPECT_TRUE(std::isfinite(h.controls.theta0_rad) && std::abs(h.controls.theta0_rad) < 1.0);
+  EXPECT_TRUE(std::isfinite(h.controls.theta1c_rad) && std::isfinite(h.controls.theta1s_rad));
+  for (const NamedResidual& r : h.residuals) EXPECT_TRUE(std::isfinite(r.value)) << r.name;
+  EXPECT_LT(h.rotor.CT / model.solidity(), 0.25);
+  EXPECT_GT(h.rotor.CT, 0.0);  // the rotor was solved at the reported controls
+  EXPECT_NE(h.message.find("did not converge"), std::string::npos) << h.message;
+  const TrimResult a = trim_with(model, ws, ro, w, "auto", &cost, 15);
+  EXPECT_FALSE(a.converged);
+  EXPECT_EQ(a.method, "newton-broyden");
+  EXPECT_NE(a.message.find("harmonic-balance did not converge"), std::string::npos) << a.message;
+  EXPECT_NE(a.message.find("CT_over_sigma"), std::string::npos) << a.message;
+}
+
 }  // namespace
 }  // namespace rotordyn::trim

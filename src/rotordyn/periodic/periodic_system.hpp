@@ -55,8 +55,11 @@ FourierSeries fourier_from_samples(const Eigen::MatrixXd& samples, int harmonics
 /// A periodic solution of a PeriodicSystem.
 struct PeriodicSolution {
   bool converged = false;
-  int iterations = 0;           ///< Newton iterations (harmonic balance) or revolutions (marching)
-  double residual_norm = 0.0;   ///< max-norm of the last residual (method-specific, see options)
+  int iterations = 0;          ///< Newton iterations (harmonic balance) or revolutions (marching)
+  double residual_norm = 0.0;  ///< max-norm of the last residual (method-specific, see options)
+  /// Residual max-norm before each iteration and after the last one (harmonic balance; empty
+  /// for methods that do not record it).
+  std::vector<double> residual_history;
   std::vector<double> psi_rad;  ///< M sample azimuths ψ_j = 2πj/M over one period
   Eigen::MatrixXd states;       ///< n × M: x(ψ_j)
   Eigen::MatrixXd derivatives;  ///< n × M: x'(ψ_j) = f(x(ψ_j), ψ_j)

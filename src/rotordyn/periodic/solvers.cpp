@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "rotordyn/core/error.hpp"
 
@@ -261,6 +262,13 @@ ConstrainedSolution solve_hb(const ConstrainedPeriodicSystem& system, const Peri
   double previous = rnorm;
   int it = 0;
   int last_jacobian = -1;  // iteration at which this call computed the Jacobian
+  ConstrainedSolution out;
+  PeriodicSolution& sol = out.periodic;
+  sol.residual_history.push_back(rnorm);
+  out.parameter_history.push_back(u.tail(m));
+  // Broyden steps s_0..s_k taken since the last fresh Jacobian (options.broyden_updates).
+  std::vector<Eigen::VectorXd> steps;
+  const bool broyden = options.broyden_updates && options.jacobian_reuse_ratio > 0.0;
   for (; it < options.max_iterations && std::isfinite(rnorm) && rnorm > options.tolerance; ++it) {
     const bool slow = it > 0 && rnorm > options.jacobian_reuse_ratio * previous;
     if (!cache.valid || options.jacobian_reuse_ratio <= 0.0 || slow) {
@@ -268,15 +276,27 @@ ConstrainedSolution solve_hb(const ConstrainedPeriodicSystem& system, const Peri
       cache.valid = true;
       ++cache.jacobian_evaluations;
       last_jacobian = it;
+      steps.clear();
     }
-    u -= cache.lu.solve(R);
+    Eigen::VectorXd z = -cache.lu.solve(R);
+    if (broyden && !steps.empty()) {
+      // Kelley (1995) brsol: z = −H0 F_k; z += s_{j+1} s_jᵀz/‖s_j‖² (j < k);
+      // s_k+1 = z / (1 − s_kᵀz/‖s_k‖²)  — the step of the Broyden-updated inverse.
+      for (std::size_t j = 0; j + 1 < steps.size(); ++j)
+        z += steps[j + 1] * (steps[j].dot(z) / steps[j].squaredNorm());
+      const Eigen::VectorXd& sk = steps.back();
+      const double denom = 1.0 - sk.dot(z) / sk.squaredNorm();
+      if (std::abs(denom) > 1e-12) z /= denom;
+    }
+    if (broyden) steps.push_back(z);
+    u += z;
     previous = rnorm;
     R = hb.residual(u);
     rnorm = inf_norm(R);
+    sol.residual_history.push_back(rnorm);
+    out.parameter_history.push_back(u.tail(m));
     if (!std::isfinite(rnorm)) break;
   }
-  ConstrainedSolution out;
-  PeriodicSolution& sol = out.periodic;
   sol.converged = std::isfinite(rnorm) && rnorm <= options.tolerance;
   if (!sol.converged) cache.valid = false;
   if (sol.converged && options.refresh_jacobian_at_solution && options.jacobian_reuse_ratio > 0.0 &&

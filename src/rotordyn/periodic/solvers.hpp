@@ -23,6 +23,10 @@ struct HarmonicBalanceOptions {
   /// nearby solve starts with the Jacobian of its neighbourhood (contraction ≈ ‖ΔJ‖ instead of
   /// that of the first iterate). Costs one Jacobian; helps sequences of warm-started solves.
   bool refresh_jacobian_at_solution = false;
+  /// With a reused Jacobian: Broyden's ("good") rank-one updates of its inverse between fresh
+  /// Jacobians (Kelley 1995, Algorithm brsol), so the iteration converges superlinearly instead
+  /// of linearly; the updates cost O(k N) per iteration, no residual evaluations.
+  bool broyden_updates = false;
 };
 
 /// Harmonic balance: unknowns X (n × (2H+1) Fourier coefficients of x); residual
@@ -79,6 +83,8 @@ struct ConstrainedSolution {
   Eigen::VectorXd parameters;    ///< p
   Eigen::VectorXd output_means;  ///< ȳ (trapezoidal mean over the M samples)
   Eigen::MatrixXd outputs;       ///< y at the samples (m_out × M)
+  /// p at the start of each Newton iteration and at the end (matches residual_history).
+  std::vector<Eigen::VectorXd> parameter_history;
 };
 
 /// Newton on [X; p] with residuals [D X − P f(E X; p); c(p, ȳ)]. The Jacobian is assembled from

@@ -231,6 +231,32 @@ double momentum_lambda_i(double CT, double mu, double lambda_c, const inflow::Mo
   return inflow::uniform_momentum(CT, mu, lambda_c, mo).lambda_i;
 }
 
+// Momentum inflow at the closed-form thrust estimate C_T = σa[θ0/6 (1 + 3μ²/2) + μθ1s/4 − λ/4]
+// (Johnson, Helicopter Theory §5.4, e = 0, no twist): the cold start of the inflow unknown.
+double estimate_lambda_i(const RotorModel& model, const Controls& c, const Flow& fl,
+                         const inflow::MomentumOptions& mo) {
+  const double sa = model.solidity() * model.spec().airfoils.lift_slope_per_rad(0.75, 0.0);
+  double lam_i = 0.05;
+  for (int k = 0; k < 20; ++k) {
+    const double ct = sa * (c.theta0_rad / 6.0 * (1.0 + 1.5 * fl.mu * fl.mu) +
+                            fl.mu * c.theta1s_rad / 4.0 - (fl.lambda_c + lam_i) / 4.0);
+    lam_i = momentum_lambda_i(std::max(ct, 1e-6), fl.mu, fl.lambda_c, mo);
+  }
+  return lam_i;
+}
+
+std::string fmt_trim_failure(int iterations, double residual, bool finite) {
+  if (!finite) return "the simultaneous trim diverged (non-finite iterate)";
+  return "the simultaneous trim did not converge in " + std::to_string(iterations) +
+         " Newton iterations (coupled residual " + std::to_string(residual) + ")";
+}
+
+void check_controls(const Controls& c) {
+  for (double v : {c.theta0_rad, c.theta1c_rad, c.theta1s_rad})
+    if (!std::isfinite(v) || std::abs(v) > 1.0)
+      throw InputError({{}, 0, 0, "controls"}, "finite blade pitch controls below 1 rad");
+}
+
 // Effective linear twist for the closed-form seed.
 double seed_twist(const RotorSpec& sp) {
   if (sp.twist_table.empty()) return sp.linear_twist_rad;
@@ -260,20 +286,32 @@ periodic::FourierSeries closed_form_seed(const RotorModel& model, const Operatin
 // [q; q'], parameter p = λ_i (none for prescribed inflow), outputs y = blade 1's loads on the
 // hub in the hub frame (6) and its out-of-plane aerodynamic force Σ F_z dr; constraint
 // λ_i − λ_momentum(C_T(ȳ)) = 0 (uniform momentum, seed 004 Eqs 13–14; Drees uses the same mean).
+// With trim targets (docs/theory/trim.md, "Simultaneous harmonic-balance trim") the controls
+// θ0, θ1c, θ1s are three more parameters, the outputs add 2β cos ψ and 2β sin ψ (whose means
+// are β1c and β1s) and the constraints add the three trim residuals, scaled so that the
+// harmonic-balance tolerance on them is the trim tolerance on r/scale.
 class CoupledBlade final : public periodic::ConstrainedPeriodicSystem {
  public:
-  CoupledBlade(const RotorModel& model, const AeroContext& base, double rhoA_VR2)
-      : model_(model), base_(base), rhoA_VR2_(rhoA_VR2) {
+  CoupledBlade(const RotorModel& model, const AeroContext& base, double rhoA_VR2, long* counter,
+               const CoupledTrimTargets* trim = nullptr, double trim_row_factor = 1.0)
+      : model_(model),
+        base_(base),
+        rhoA_VR2_(rhoA_VR2),
+        counter_(counter),
+        trim_(trim),
+        trim_row_factor_(trim_row_factor) {
     mo_.kappa = model.spec().induced_power_factor;
+    inflow_params_ = model.spec().inflow_model == InflowModel::kPrescribed ? 0 : 1;
   }
   int state_dimension() const override { return model_.state_dimension(); }
-  int parameter_dimension() const override {
-    return model_.spec().inflow_model == InflowModel::kPrescribed ? 0 : 1;
-  }
-  int output_dimension() const override { return 7; }
+  int parameter_dimension() const override { return inflow_params_ + (trim_ ? 3 : 0); }
+  int output_dimension() const override { return trim_ ? 9 : 7; }
+  int inflow_parameters() const { return inflow_params_; }
   AeroContext context(const Eigen::VectorXd& p) const {
     AeroContext c = base_;
-    if (p.size() > 0) c.lambda_i0 = p(0);
+    if (inflow_params_ > 0 && p.size() > 0) c.lambda_i0 = p(0);
+    if (trim_ && p.size() >= inflow_params_ + 3)
+      c.controls = {p(inflow_params_), p(inflow_params_ + 1), p(inflow_params_ + 2)};
     if (model_.spec().inflow_model == InflowModel::kDrees) {
       const inflow::LinearInflow li = inflow::drees(c.mu, c.lambda_c + c.lambda_i0, c.lambda_i0);
       c.kx = li.kx;
@@ -283,6 +321,7 @@ class CoupledBlade final : public periodic::ConstrainedPeriodicSystem {
   }
   void evaluate(double psi, const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::VectorXd& p,
                 Eigen::Ref<Eigen::VectorXd> xdot, Eigen::Ref<Eigen::VectorXd> y) const override {
+    ++*counter_;
     const int n = model_.num_dofs();
     const AeroContext ctx = context(p);
     BladeMotion m = motion_from_state(n, x.data(), nullptr);
@@ -309,18 +348,53 @@ class CoupledBlade final : public periodic::ConstrainedPeriodicSystem {
     y(4) = h.My_Nm;
     y(5) = h.Mz_Nm;
     y(6) = a.fn_N;
+    if (trim_) {
+      y(7) = 2.0 * x(0) * cpsi;
+      y(8) = 2.0 * x(0) * spsi;
+    }
   }
   void constraints(const Eigen::VectorXd& p, const Eigen::VectorXd& ybar,
                    Eigen::Ref<Eigen::VectorXd> c) const override {
-    if (p.size() == 0) return;
     const double CT = model_.num_blades() * ybar(2) / rhoA_VR2_;
-    c(0) = p(0) - momentum_lambda_i(CT, base_.mu, base_.lambda_c, mo_);
+    const double lam_i = inflow_params_ > 0 ? p(0) : base_.lambda_i0;
+    if (inflow_params_ > 0) c(0) = lam_i - momentum_lambda_i(CT, base_.mu, base_.lambda_c, mo_);
+    if (!trim_) return;
+    const RotorEvaluation e = evaluation_from_means(ybar, lam_i);
+    double r[3] = {0.0, 0.0, 0.0};
+    trim_->residual(e, r);
+    for (int k = 0; k < 3; ++k)
+      c(inflow_params_ + k) = r[k] / trim_->scale[static_cast<std::size_t>(k)] * trim_row_factor_;
+  }
+  /// The mean rotor quantities from the output means (analysis frame, as evaluate()).
+  RotorEvaluation evaluation_from_means(const Eigen::VectorXd& ybar, double lambda_i) const {
+    const double N = model_.num_blades();
+    HubLoads hub{N * ybar(0), N * ybar(1), N * ybar(2), N * ybar(3), N * ybar(4), N * ybar(5)};
+    if (model_.spec().rotation == RotationDirection::kClockwise)
+      hub = {hub.Fx_N, -hub.Fy_N, hub.Fz_N, -hub.Mx_Nm, hub.My_Nm, -hub.Mz_Nm};
+    RotorEvaluation e;
+    e.hub_mean = hub;
+    e.thrust_N = N * ybar(2);
+    e.CT = e.thrust_N / rhoA_VR2_;
+    e.torque_Nm = -N * ybar(5);
+    e.power_W = model_.spec().rotor_speed_rad_s * e.torque_Nm;
+    e.mu = base_.mu;
+    e.lambda_i = lambda_i;
+    e.lambda = base_.lambda_c + lambda_i;
+    if (ybar.size() >= 9) {
+      e.beta1c_rad = ybar(7);
+      e.beta1s_rad = ybar(8);
+    }
+    return e;
   }
 
  private:
   const RotorModel& model_;
   AeroContext base_;
   double rhoA_VR2_;
+  long* counter_;
+  const CoupledTrimTargets* trim_;
+  double trim_row_factor_;
+  int inflow_params_ = 0;
   inflow::MomentumOptions mo_;
 };
 
@@ -474,162 +548,13 @@ HubLoads mirror(const HubLoads& h, bool cw) {
   return {h.Fx_N, -h.Fy_N, h.Fz_N, -h.Mx_Nm, h.My_Nm, -h.Mz_Nm};
 }
 
-RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Controls& c,
-                    const ResponseOptions& opt, Workspace& ws, bool full) {
-  Workspace::Impl& w = ws.impl();
-  if (w.model != &model) throw InputError({}, "a Workspace constructed for the same RotorModel");
-  for (double v : {c.theta0_rad, c.theta1c_rad, c.theta1s_rad})
-    if (!std::isfinite(v) || std::abs(v) > 1.0)
-      throw InputError({{}, 0, 0, "controls"}, "finite blade pitch controls below 1 rad");
+// Everything a response reports, from a solved blade (shared by solve() and the simultaneous
+// trim): the vortex-ring check, means, and with `full` the histories, harmonics and maps.
+RotorResponse finish_response(const RotorModel& model, const OperatingPoint& op, const Controls& c,
+                              const ResponseOptions& opt, const Flow& fl, double rhoA_VR2,
+                              const Solved& s, double lam_i, bool converged, bool full) {
   const RotorSpec& sp = model.spec();
-  const Flow fl = flow_of(model, op);
-  const double rhoA_VR2 =
-      op.density_kg_m3 * model.disk_area_m2() * model.tip_speed_m_s() * model.tip_speed_m_s();
   const int M = model.azimuth_steps();
-  const int H = opt.harmonics > 0 ? opt.harmonics : (M - 1) / 2;
-  if (opt.method == ResponseMethod::kHarmonicBalance && 2 * H + 1 > M)
-    throw InputError(
-        {{}, 0, 0, "analysis.harmonics"},
-        "at most (azimuth steps − 1)/2 = " + std::to_string((M - 1) / 2) + " harmonics");
-  inflow::MomentumOptions mo;
-  mo.kappa = sp.induced_power_factor;
-
-  // Inflow start: prescribed, warm start, or momentum with the closed-form C_T estimate.
-  double lam_i = sp.prescribed_lambda_i;
-  if (sp.inflow_model != InflowModel::kPrescribed) {
-    if (opt.warm_start && w.warm_valid) {
-      lam_i = w.warm_lambda_i;
-    } else {
-      const double sa = model.solidity() * sp.airfoils.lift_slope_per_rad(0.75, 0.0);
-      lam_i = 0.05;
-      for (int k = 0; k < 20; ++k) {
-        const double ct = sa * (c.theta0_rad / 6.0 * (1.0 + 1.5 * fl.mu * fl.mu) +
-                                fl.mu * c.theta1s_rad / 4.0 - (fl.lambda_c + lam_i) / 4.0);
-        lam_i = momentum_lambda_i(std::max(ct, 1e-6), fl.mu, fl.lambda_c, mo);
-      }
-    }
-  }
-  const bool warm =
-      opt.warm_start && w.warm_valid && w.warm_series.rows() == model.state_dimension();
-  periodic::FourierSeries seed =
-      warm ? w.warm_series : closed_form_seed(model, op, c, fl.mu, fl.lambda_c + lam_i, H);
-
-  // Predictor (periodic-response.md, "Warm start and predictor"): u ≈ u_last + S (z − z_last),
-  // S the secant estimate of du/dz built from the previous converged calls.
-  const double VR = model.tip_speed_m_s();
-  const std::array<double, 6> z{c.theta0_rad,       c.theta1c_rad,        c.theta1s_rad,
-                                op.alpha_shaft_rad, op.airspeed_m_s / VR, op.climb_speed_m_s / VR};
-  auto same_hub = [&](const HubMotion& a) {
-    if (a.z_m.size() != opt.hub_motion.z_m.size()) return false;
-    for (std::size_t k = 0; k < a.z_m.size(); ++k)
-      if (a.z_m[k].n != opt.hub_motion.z_m[k].n || a.z_m[k].cos != opt.hub_motion.z_m[k].cos ||
-          a.z_m[k].sin != opt.hub_motion.z_m[k].sin)
-        return false;
-    return true;
-  };
-  const bool same_env = w.warm_valid && w.warm_density == op.density_kg_m3 &&
-                        w.warm_sound_speed == op.speed_of_sound_m_s && same_hub(w.warm_hub);
-  const Eigen::VectorXd u_last =
-      warm ? warm_unknowns(w.warm_series, w.warm_lambda_i) : Eigen::VectorXd();
-  const periodic::FourierSeries warm_seed = seed;
-  const double warm_lam_i = lam_i;
-  bool predicted = false;
-  if (warm && same_env && opt.method == ResponseMethod::kHarmonicBalance &&
-      w.sensitivity.rows() == u_last.size() && w.warm_series.harmonics() == H) {
-    Eigen::Matrix<double, 6, 1> dz;
-    for (int k = 0; k < 6; ++k)
-      dz(k) = z[static_cast<std::size_t>(k)] - w.warm_z[static_cast<std::size_t>(k)];
-    const Eigen::VectorXd u = u_last + w.sensitivity * dz;
-    if (u.allFinite()) {
-      seed.coefficients =
-          Eigen::Map<const Eigen::MatrixXd>(u.data(), seed.rows(), seed.coefficients.cols());
-      if (sp.inflow_model != InflowModel::kPrescribed) lam_i = u(u.size() - 1);
-      predicted = true;
-      ++w.predictions;
-    }
-  }
-
-  Solved s;
-  bool inflow_ok = sp.inflow_model == InflowModel::kPrescribed;
-  int inflow_it = 0, newton = 0;
-  AeroContext base;
-  base.mu = fl.mu;
-  base.lambda_c = fl.lambda_c;
-  base.lambda_i0 = lam_i;
-  base.density = op.density_kg_m3;
-  base.sound_speed = op.speed_of_sound_m_s;
-  base.controls = c;
-  base.hub = &opt.hub_motion;
-  if (opt.method == ResponseMethod::kHarmonicBalance) {
-    // Inflow and blade motion in one Newton iteration (constrained harmonic balance).
-    const CoupledBlade sys(model, base, rhoA_VR2);
-    periodic::HarmonicBalanceOptions ho;
-    ho.harmonics = H;
-    ho.samples = M;
-    ho.tolerance = opt.tolerance;
-    ho.max_iterations = opt.max_iterations;
-    ho.jacobian_reuse_ratio = 0.25;
-    // No Jacobian refresh at the converged solution: inside a trim the next call starts close
-    // by, and the refresh (one Jacobian, 3 sweeps) costs more than it saves there (bench_trim:
-    // 29 -> 26 sweeps per wind-tunnel trim).
-    ho.refresh_jacobian_at_solution = false;
-    Eigen::VectorXd p0(sys.parameter_dimension());
-    if (p0.size() > 0) p0(0) = lam_i;
-    periodic::ConstrainedSolution cs =
-        periodic::solve_constrained_harmonic_balance(sys, ho, seed, p0, w.hb_cache);
-    if (!cs.periodic.converged && predicted) {  // fall back to the plain warm start
-      if (p0.size() > 0) p0(0) = warm_lam_i;
-      const int its = cs.periodic.iterations;
-      cs = periodic::solve_constrained_harmonic_balance(sys, ho, warm_seed, p0, w.hb_cache);
-      cs.periodic.iterations += its;
-    }
-    s.sol = cs.periodic;
-    newton = s.sol.iterations;
-    if (p0.size() > 0) {
-      lam_i = cs.parameters(0);
-      inflow_it = s.sol.iterations;
-      inflow_ok = s.sol.converged;
-    }
-    const double N = model.num_blades();
-    const Eigen::VectorXd& yb = cs.output_means;
-    s.hub_mean = {N * yb(0), N * yb(1), N * yb(2), N * yb(3), N * yb(4), N * yb(5)};
-    s.lift_mean_N = yb(6);
-    if (full) {
-      base.lambda_i0 = lam_i;
-      const AeroContext ctx = sys.context(p0.size() > 0 ? cs.parameters : Eigen::VectorXd());
-      fill_details(model, ctx, s);
-    }
-  } else {
-    double lam_prev = 0.0, g_prev = 0.0;
-    bool have_prev = false;
-    for (;;) {
-      s = march_at(model, op, c, lam_i, opt, seed);
-      seed = s.sol.series;
-      if (sp.inflow_model == InflowModel::kPrescribed) break;
-      ++inflow_it;
-      const double CT = s.hub_mean.Fz_N / rhoA_VR2;
-      const bool axial = fl.mu == 0.0 && fl.lambda_c < 0.0 && CT > 0.0;
-      const inflow::MomentumInflow mi =
-          axial ? inflow::MomentumInflow{} : inflow::uniform_momentum(CT, fl.mu, fl.lambda_c, mo);
-      const double target = axial ? momentum_lambda_i(CT, fl.mu, fl.lambda_c, mo) : mi.lambda_i;
-      const double g = target - lam_i;
-      if (std::abs(g) <= opt.inflow_tolerance && s.sol.converged) {
-        inflow_ok = axial || mi.converged;
-        break;
-      }
-      if (inflow_it >= opt.max_inflow_iterations || !std::isfinite(g)) break;
-      double next = target;
-      if (have_prev && g != g_prev) {
-        next = lam_i - g * (lam_i - lam_prev) / (g - g_prev);  // secant
-        if (!std::isfinite(next)) next = target;
-      }
-      lam_prev = lam_i;
-      g_prev = g;
-      have_prev = true;
-      lam_i = next;
-    }
-  }
-
   if (sp.inflow_model != InflowModel::kPrescribed && fl.mu > 0.0) {
     // Momentum theory has no solution in the vortex-ring state (seed 003 §1.3) and the
     // empirical fit covers axial descent only: in forward descent refuse rather than return a
@@ -647,10 +572,7 @@ RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Con
                            "only; use a prescribed inflow");
   }
   RotorResponse r;
-  r.converged = s.sol.converged && inflow_ok;
-  r.newton_iterations = opt.method == ResponseMethod::kHarmonicBalance ? newton : 0;
-  r.revolutions = opt.method == ResponseMethod::kTimeIntegration ? s.sol.iterations : 0;
-  r.inflow_iterations = inflow_it;
+  r.converged = converged;
   r.residual_norm = s.sol.residual_norm;
   r.mirrored = sp.rotation == RotationDirection::kClockwise;
   r.mu = fl.mu;
@@ -660,31 +582,6 @@ RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Con
     const inflow::LinearInflow li = inflow::drees(fl.mu, r.lambda, lam_i);
     r.drees_kx = li.kx;
     r.drees_ky = li.ky;
-  }
-  if (r.converged) {
-    const Eigen::VectorXd u_new = warm_unknowns(s.sol.series, lam_i);
-    if (!same_env || u_last.size() != u_new.size() || w.sensitivity.rows() != u_new.size()) {
-      w.sensitivity = Eigen::MatrixXd::Zero(u_new.size(), 6);
-    } else {
-      // Broyden's rank-one secant update S += (Δu − S Δz) Δzᵀ / (Δzᵀ Δz).
-      Eigen::Matrix<double, 6, 1> dz;
-      for (int k = 0; k < 6; ++k)
-        dz(k) = z[static_cast<std::size_t>(k)] - w.warm_z[static_cast<std::size_t>(k)];
-      const double dz2 = dz.squaredNorm();
-      if (dz2 > 0.0) {
-        const Eigen::VectorXd miss = (u_new - u_last) - w.sensitivity * dz;
-        w.sensitivity.noalias() += miss * (dz.transpose() / dz2);
-      }
-    }
-    w.warm_valid = true;
-    w.warm_series = s.sol.series;
-    w.warm_lambda_i = lam_i;
-    w.warm_z = z;
-    w.warm_density = op.density_kg_m3;
-    w.warm_sound_speed = op.speed_of_sound_m_s;
-    w.warm_hub = opt.hub_motion;
-  } else {
-    w.warm_valid = false;
   }
   const periodic::FourierSeries& ser = s.sol.series;
   r.beta0_rad = ser.coefficients(0, 0);
@@ -799,6 +696,189 @@ RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Con
   return r;
 }
 
+RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Controls& c,
+                    const ResponseOptions& opt, Workspace& ws, bool full) {
+  Workspace::Impl& w = ws.impl();
+  if (w.model != &model) throw InputError({}, "a Workspace constructed for the same RotorModel");
+  check_controls(c);
+  const RotorSpec& sp = model.spec();
+  const Flow fl = flow_of(model, op);
+  const double rhoA_VR2 =
+      op.density_kg_m3 * model.disk_area_m2() * model.tip_speed_m_s() * model.tip_speed_m_s();
+  const int M = model.azimuth_steps();
+  const int H = opt.harmonics > 0 ? opt.harmonics : (M - 1) / 2;
+  if (opt.method == ResponseMethod::kHarmonicBalance && 2 * H + 1 > M)
+    throw InputError(
+        {{}, 0, 0, "analysis.harmonics"},
+        "at most (azimuth steps − 1)/2 = " + std::to_string((M - 1) / 2) + " harmonics");
+  inflow::MomentumOptions mo;
+  mo.kappa = sp.induced_power_factor;
+
+  // Inflow start: prescribed, warm start, or momentum with the closed-form C_T estimate.
+  double lam_i = sp.prescribed_lambda_i;
+  if (sp.inflow_model != InflowModel::kPrescribed) {
+    if (opt.warm_start && w.warm_valid) {
+      lam_i = w.warm_lambda_i;
+    } else {
+      lam_i = estimate_lambda_i(model, c, fl, mo);
+    }
+  }
+  const bool warm =
+      opt.warm_start && w.warm_valid && w.warm_series.rows() == model.state_dimension();
+  periodic::FourierSeries seed =
+      warm ? w.warm_series : closed_form_seed(model, op, c, fl.mu, fl.lambda_c + lam_i, H);
+
+  // Predictor (periodic-response.md, "Warm start and predictor"): u ≈ u_last + S (z − z_last),
+  // S the secant estimate of du/dz built from the previous converged calls.
+  const double VR = model.tip_speed_m_s();
+  const std::array<double, 6> z{c.theta0_rad,       c.theta1c_rad,        c.theta1s_rad,
+                                op.alpha_shaft_rad, op.airspeed_m_s / VR, op.climb_speed_m_s / VR};
+  auto same_hub = [&](const HubMotion& a) {
+    if (a.z_m.size() != opt.hub_motion.z_m.size()) return false;
+    for (std::size_t k = 0; k < a.z_m.size(); ++k)
+      if (a.z_m[k].n != opt.hub_motion.z_m[k].n || a.z_m[k].cos != opt.hub_motion.z_m[k].cos ||
+          a.z_m[k].sin != opt.hub_motion.z_m[k].sin)
+        return false;
+    return true;
+  };
+  const bool same_env = w.warm_valid && w.warm_density == op.density_kg_m3 &&
+                        w.warm_sound_speed == op.speed_of_sound_m_s && same_hub(w.warm_hub);
+  const Eigen::VectorXd u_last =
+      warm ? warm_unknowns(w.warm_series, w.warm_lambda_i) : Eigen::VectorXd();
+  const periodic::FourierSeries warm_seed = seed;
+  const double warm_lam_i = lam_i;
+  bool predicted = false;
+  if (warm && same_env && opt.method == ResponseMethod::kHarmonicBalance &&
+      w.sensitivity.rows() == u_last.size() && w.warm_series.harmonics() == H) {
+    Eigen::Matrix<double, 6, 1> dz;
+    for (int k = 0; k < 6; ++k)
+      dz(k) = z[static_cast<std::size_t>(k)] - w.warm_z[static_cast<std::size_t>(k)];
+    const Eigen::VectorXd u = u_last + w.sensitivity * dz;
+    if (u.allFinite()) {
+      seed.coefficients =
+          Eigen::Map<const Eigen::MatrixXd>(u.data(), seed.rows(), seed.coefficients.cols());
+      if (sp.inflow_model != InflowModel::kPrescribed) lam_i = u(u.size() - 1);
+      predicted = true;
+      ++w.predictions;
+    }
+  }
+
+  Solved s;
+  bool inflow_ok = sp.inflow_model == InflowModel::kPrescribed;
+  int inflow_it = 0, newton = 0;
+  AeroContext base;
+  base.mu = fl.mu;
+  base.lambda_c = fl.lambda_c;
+  base.lambda_i0 = lam_i;
+  base.density = op.density_kg_m3;
+  base.sound_speed = op.speed_of_sound_m_s;
+  base.controls = c;
+  base.hub = &opt.hub_motion;
+  if (opt.method == ResponseMethod::kHarmonicBalance) {
+    // Inflow and blade motion in one Newton iteration (constrained harmonic balance).
+    const CoupledBlade sys(model, base, rhoA_VR2, &w.azimuth_evaluations);
+    periodic::HarmonicBalanceOptions ho;
+    ho.harmonics = H;
+    ho.samples = M;
+    ho.tolerance = opt.tolerance;
+    ho.max_iterations = opt.max_iterations;
+    ho.jacobian_reuse_ratio = 0.25;
+    // No Jacobian refresh at the converged solution: inside a trim the next call starts close
+    // by, and the refresh (one Jacobian, 3 sweeps) costs more than it saves there (bench_trim:
+    // 29 -> 26 sweeps per wind-tunnel trim).
+    ho.refresh_jacobian_at_solution = false;
+    Eigen::VectorXd p0(sys.parameter_dimension());
+    if (p0.size() > 0) p0(0) = lam_i;
+    periodic::ConstrainedSolution cs =
+        periodic::solve_constrained_harmonic_balance(sys, ho, seed, p0, w.hb_cache);
+    if (!cs.periodic.converged && predicted) {  // fall back to the plain warm start
+      if (p0.size() > 0) p0(0) = warm_lam_i;
+      const int its = cs.periodic.iterations;
+      cs = periodic::solve_constrained_harmonic_balance(sys, ho, warm_seed, p0, w.hb_cache);
+      cs.periodic.iterations += its;
+    }
+    s.sol = cs.periodic;
+    newton = s.sol.iterations;
+    if (p0.size() > 0) {
+      lam_i = cs.parameters(0);
+      inflow_it = s.sol.iterations;
+      inflow_ok = s.sol.converged;
+    }
+    const double N = model.num_blades();
+    const Eigen::VectorXd& yb = cs.output_means;
+    s.hub_mean = {N * yb(0), N * yb(1), N * yb(2), N * yb(3), N * yb(4), N * yb(5)};
+    s.lift_mean_N = yb(6);
+    if (full) {
+      base.lambda_i0 = lam_i;
+      const AeroContext ctx = sys.context(p0.size() > 0 ? cs.parameters : Eigen::VectorXd());
+      fill_details(model, ctx, s);
+    }
+  } else {
+    double lam_prev = 0.0, g_prev = 0.0;
+    bool have_prev = false;
+    for (;;) {
+      s = march_at(model, op, c, lam_i, opt, seed);
+      w.azimuth_evaluations +=
+          (4L * (opt.steps_per_rev > 0 ? opt.steps_per_rev : 10 * M) + 1) * s.sol.iterations;
+      seed = s.sol.series;
+      if (sp.inflow_model == InflowModel::kPrescribed) break;
+      ++inflow_it;
+      const double CT = s.hub_mean.Fz_N / rhoA_VR2;
+      const bool axial = fl.mu == 0.0 && fl.lambda_c < 0.0 && CT > 0.0;
+      const inflow::MomentumInflow mi =
+          axial ? inflow::MomentumInflow{} : inflow::uniform_momentum(CT, fl.mu, fl.lambda_c, mo);
+      const double target = axial ? momentum_lambda_i(CT, fl.mu, fl.lambda_c, mo) : mi.lambda_i;
+      const double g = target - lam_i;
+      if (std::abs(g) <= opt.inflow_tolerance && s.sol.converged) {
+        inflow_ok = axial || mi.converged;
+        break;
+      }
+      if (inflow_it >= opt.max_inflow_iterations || !std::isfinite(g)) break;
+      double next = target;
+      if (have_prev && g != g_prev) {
+        next = lam_i - g * (lam_i - lam_prev) / (g - g_prev);  // secant
+        if (!std::isfinite(next)) next = target;
+      }
+      lam_prev = lam_i;
+      g_prev = g;
+      have_prev = true;
+      lam_i = next;
+    }
+  }
+
+  const bool converged = s.sol.converged && inflow_ok;
+  RotorResponse r = finish_response(model, op, c, opt, fl, rhoA_VR2, s, lam_i, converged, full);
+  r.newton_iterations = opt.method == ResponseMethod::kHarmonicBalance ? newton : 0;
+  r.revolutions = opt.method == ResponseMethod::kTimeIntegration ? s.sol.iterations : 0;
+  r.inflow_iterations = inflow_it;
+  if (r.converged) {
+    const Eigen::VectorXd u_new = warm_unknowns(s.sol.series, lam_i);
+    if (!same_env || u_last.size() != u_new.size() || w.sensitivity.rows() != u_new.size()) {
+      w.sensitivity = Eigen::MatrixXd::Zero(u_new.size(), 6);
+    } else {
+      // Broyden's rank-one secant update S += (Δu − S Δz) Δzᵀ / (Δzᵀ Δz).
+      Eigen::Matrix<double, 6, 1> dz;
+      for (int k = 0; k < 6; ++k)
+        dz(k) = z[static_cast<std::size_t>(k)] - w.warm_z[static_cast<std::size_t>(k)];
+      const double dz2 = dz.squaredNorm();
+      if (dz2 > 0.0) {
+        const Eigen::VectorXd miss = (u_new - u_last) - w.sensitivity * dz;
+        w.sensitivity.noalias() += miss * (dz.transpose() / dz2);
+      }
+    }
+    w.warm_valid = true;
+    w.warm_series = s.sol.series;
+    w.warm_lambda_i = lam_i;
+    w.warm_z = z;
+    w.warm_density = op.density_kg_m3;
+    w.warm_sound_speed = op.speed_of_sound_m_s;
+    w.warm_hub = opt.hub_motion;
+  } else {
+    w.warm_valid = false;
+  }
+  return r;
+}
+
 }  // namespace
 
 RotorEvaluation RotorResponse::evaluation() const {
@@ -828,6 +908,130 @@ RotorEvaluation evaluate(const RotorModel& model, const OperatingPoint& op,
                          const Controls& controls, const ResponseOptions& options,
                          Workspace& workspace) {
   return solve(model, op, controls, options, workspace, false).evaluation();
+}
+
+// ---- simultaneous harmonic-balance trim -----------------------------------------------------
+
+CoupledTrimOutcome solve_coupled_trim(const RotorModel& model, const OperatingPoint& op,
+                                      const Controls& initial, const CoupledTrimTargets& targets,
+                                      const ResponseOptions& opt, Workspace& ws) {
+  Workspace::Impl& w = ws.impl();
+  if (w.model != &model) throw InputError({}, "a Workspace constructed for the same RotorModel");
+  if (opt.method != ResponseMethod::kHarmonicBalance)
+    throw InputError({{}, 0, 0, "response.method"},
+                     "harmonic_balance for the harmonic-balance trim method");
+  if (!targets.residual) throw InputError({{}, 0, 0, "trim"}, "trim residuals to solve for");
+  for (double sc : targets.scale)
+    if (!(sc > 0.0) || !std::isfinite(sc))
+      throw InputError({{}, 0, 0, "trim"}, "positive, finite residual scales");
+  if (!(targets.tolerance > 0.0) || targets.max_iterations < 1)
+    throw InputError({{}, 0, 0, "trim"}, "a positive tolerance and at least one iteration");
+  check_controls(initial);
+  const RotorSpec& sp = model.spec();
+  const Flow fl = flow_of(model, op);
+  const double rhoA_VR2 =
+      op.density_kg_m3 * model.disk_area_m2() * model.tip_speed_m_s() * model.tip_speed_m_s();
+  const int M = model.azimuth_steps();
+  const int H = opt.harmonics > 0 ? opt.harmonics : (M - 1) / 2;
+  if (2 * H + 1 > M)
+    throw InputError(
+        {{}, 0, 0, "analysis.harmonics"},
+        "at most (azimuth steps − 1)/2 = " + std::to_string((M - 1) / 2) + " harmonics");
+  inflow::MomentumOptions mo;
+  mo.kappa = sp.induced_power_factor;
+
+  const bool warm =
+      opt.warm_start && w.warm_valid && w.warm_series.rows() == model.state_dimension();
+  double lam_i = sp.prescribed_lambda_i;
+  if (sp.inflow_model != InflowModel::kPrescribed)
+    lam_i = warm ? w.warm_lambda_i : estimate_lambda_i(model, initial, fl, mo);
+  const periodic::FourierSeries seed =
+      warm ? w.warm_series : closed_form_seed(model, op, initial, fl.mu, fl.lambda_c + lam_i, H);
+
+  AeroContext base;
+  base.mu = fl.mu;
+  base.lambda_c = fl.lambda_c;
+  base.lambda_i0 = lam_i;
+  base.density = op.density_kg_m3;
+  base.sound_speed = op.speed_of_sound_m_s;
+  base.controls = initial;
+  base.hub = &opt.hub_motion;
+  const long evaluations_before = w.azimuth_evaluations;
+  // Trim rows are scaled so that |row| ≤ HB tolerance ⇔ |r_k|/scale_k ≤ trim tolerance.
+  const CoupledBlade sys(model, base, rhoA_VR2, &w.azimuth_evaluations, &targets,
+                         opt.tolerance / targets.tolerance);
+  periodic::HarmonicBalanceOptions ho;
+  ho.harmonics = H;
+  ho.samples = M;
+  ho.tolerance = opt.tolerance;
+  ho.max_iterations = targets.max_iterations;
+  ho.jacobian_reuse_ratio = 0.25;  // a fresh Jacobian only when slow,
+  ho.broyden_updates = true;       // Broyden updates in between (superlinear)
+  const int mi = sys.inflow_parameters();
+  Eigen::VectorXd p0(mi + 3);
+  if (mi > 0) p0(0) = lam_i;
+  p0.tail(3) << initial.theta0_rad, initial.theta1c_rad, initial.theta1s_rad;
+  periodic::HarmonicBalanceCache cache;  // the trim's Jacobian has its own shape
+  const periodic::ConstrainedSolution cs =
+      periodic::solve_constrained_harmonic_balance(sys, ho, seed, p0, cache);
+
+  CoupledTrimOutcome out;
+  out.iterations = cs.periodic.iterations;
+  for (std::size_t k = 0; k < cs.parameter_history.size(); ++k) {
+    const Eigen::VectorXd& p = cs.parameter_history[k];
+    out.history.push_back({{p(mi), p(mi + 1), p(mi + 2)}, cs.periodic.residual_history[k]});
+  }
+  out.controls = {cs.parameters(mi), cs.parameters(mi + 1), cs.parameters(mi + 2)};
+  if (mi > 0) lam_i = cs.parameters(0);
+  const bool finite = cs.parameters.allFinite() && std::isfinite(cs.periodic.residual_norm);
+  if (finite && std::abs(out.controls.theta0_rad) < 1.0 &&
+      std::abs(out.controls.theta1c_rad) < 1.0 && std::abs(out.controls.theta1s_rad) < 1.0) {
+    Solved s;
+    s.sol = cs.periodic;
+    const double N = model.num_blades();
+    const Eigen::VectorXd& yb = cs.output_means;
+    s.hub_mean = {N * yb(0), N * yb(1), N * yb(2), N * yb(3), N * yb(4), N * yb(5)};
+    s.lift_mean_N = cs.output_means(6);
+    const RotorResponse r = finish_response(model, op, out.controls, opt, fl, rhoA_VR2, s, lam_i,
+                                            cs.periodic.converged, false);
+    out.evaluation = r.evaluation();
+    targets.residual(out.evaluation, out.residuals.data());
+    out.converged = cs.periodic.converged;
+  }
+  if (!out.converged) {
+    out.message = fmt_trim_failure(cs.periodic.iterations, cs.periodic.residual_norm, finite);
+    // Report the best finite iterate (smallest coupled residual) with the rotor solved there,
+    // never a diverged or NaN one.
+    const CoupledTrimIterate* best = nullptr;
+    for (const CoupledTrimIterate& h : out.history) {
+      const Controls& u = h.controls;
+      const bool ok = std::isfinite(h.residual_norm) && std::abs(u.theta0_rad) < 1.0 &&
+                      std::abs(u.theta1c_rad) < 1.0 && std::abs(u.theta1s_rad) < 1.0;
+      if (ok && (!best || h.residual_norm < best->residual_norm)) best = &h;
+    }
+    out.controls = best ? best->controls : initial;
+    ws.reset();
+    out.evaluation = solve(model, op, out.controls, opt, ws, false).evaluation();
+    targets.residual(out.evaluation, out.residuals.data());
+  }
+  out.azimuth_evaluations = w.azimuth_evaluations - evaluations_before;
+  if (out.converged) {
+    // The next response (e.g. the full results at the trimmed controls) starts here.
+    w.warm_valid = true;
+    w.warm_series = cs.periodic.series;
+    w.warm_lambda_i = lam_i;
+    w.warm_z = {out.controls.theta0_rad,
+                out.controls.theta1c_rad,
+                out.controls.theta1s_rad,
+                op.alpha_shaft_rad,
+                op.airspeed_m_s / model.tip_speed_m_s(),
+                op.climb_speed_m_s / model.tip_speed_m_s()};
+    w.warm_density = op.density_kg_m3;
+    w.warm_sound_speed = op.speed_of_sound_m_s;
+    w.warm_hub = opt.hub_motion;
+    w.sensitivity = Eigen::MatrixXd::Zero(cs.periodic.series.coefficients.size() + 1, 6);
+  }
+  return out;
 }
 
 }  // namespace rotordyn::rotor

@@ -292,6 +292,11 @@ class Workspace {
   /// Forget the cached solution (next call starts from the closed form).
   void reset();
 
+  /// Blade-equation evaluations at one azimuth (each one sweep of the radial stations) made
+  /// with this workspace so far: a measure of solver cost (a "sweep" of the rotor disk is Nψ
+  /// of them).
+  long azimuth_evaluations() const;
+
   struct Impl;
   Impl& impl() { return *impl_; }
 
@@ -311,6 +316,16 @@ RotorResponse solve_response(const RotorModel& model, const OperatingPoint& op,
 RotorEvaluation evaluate(const RotorModel& model, const OperatingPoint& op,
                          const Controls& controls, const ResponseOptions& options,
                          Workspace& workspace);
+
+/// Simultaneous harmonic-balance trim (docs/theory/trim.md): the blade harmonics, the inflow
+/// and the three controls are the unknowns of one Newton iteration, with the targets'
+/// residuals as extra constraints on the period means (constrained harmonic balance). Needs
+/// ResponseMethod::kHarmonicBalance. Starts from `initial` (and the workspace's warm solution
+/// when options.warm_start). Never throws on non-convergence: converged = false with the last
+/// iterate; bad input throws InputError.
+CoupledTrimOutcome solve_coupled_trim(const RotorModel& model, const OperatingPoint& op,
+                                      const Controls& initial, const CoupledTrimTargets& targets,
+                                      const ResponseOptions& options, Workspace& workspace);
 
 /// First-harmonic flapping closed form (Johnson, Helicopter Theory §5.4; seed 004 notes §1.4
 /// [DERIVED], checked here with sympy) for e = 0, θ = θ0 + θ_tw (x − 0.75) + θ1c cos ψ +

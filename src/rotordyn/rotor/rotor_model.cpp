@@ -186,6 +186,9 @@ Workspace::Workspace(const RotorModel& model) : impl_(std::make_unique<Impl>()) 
 Workspace::~Workspace() = default;
 Workspace::Workspace(Workspace&&) noexcept = default;
 Workspace& Workspace::operator=(Workspace&&) noexcept = default;
+long Workspace::azimuth_evaluations() const {
+  return impl_->azimuth_evaluations;
+}
 void Workspace::reset() {
   impl_->warm_valid = false;
   impl_->hb_cache.valid = false;

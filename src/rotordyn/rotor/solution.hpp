@@ -3,6 +3,8 @@
 #pragma once
 
 #include <array>
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace rotordyn::rotor {
@@ -53,6 +55,35 @@ struct RotorEvaluation {
   double lambda = 0.0;     ///< mean inflow ratio λ (positive down), incl. μ tan α
   double lambda_i = 0.0;   ///< mean induced inflow ratio
   double beta0_rad = 0.0, beta1c_rad = 0.0, beta1s_rad = 0.0;  ///< first-harmonic flap
+};
+
+/// Targets of a simultaneous trim (docs/theory/trim.md, "Simultaneous harmonic-balance trim"):
+/// three residuals of the mean rotor quantities, r(e) = 0, solved together with the blade
+/// motion and the inflow. The trim converges when every |r_k| / scale_k ≤ tolerance.
+struct CoupledTrimTargets {
+  /// Writes r[0..2] for the rotor state `e` (hub loads in the analysis frame, as evaluate()).
+  std::function<void(const RotorEvaluation& e, double* r)> residual;
+  std::array<double, 3> scale{1.0, 1.0, 1.0};
+  double tolerance = 1e-8;
+  int max_iterations = 40;  ///< Newton iterations of the coupled system
+};
+
+/// One iterate of a simultaneous trim: controls at the start of a Newton iteration and the
+/// max-norm of the scaled coupled residual there (blade equations, inflow and trim rows).
+struct CoupledTrimIterate {
+  Controls controls;
+  double residual_norm = 0.0;
+};
+
+struct CoupledTrimOutcome {
+  bool converged = false;
+  Controls controls;                  ///< the last iterate
+  RotorEvaluation evaluation;         ///< the rotor at `controls`
+  std::array<double, 3> residuals{};  ///< r(evaluation), unscaled
+  int iterations = 0;                 ///< Newton iterations
+  long azimuth_evaluations = 0;       ///< blade-equation evaluations at one azimuth
+  std::vector<CoupledTrimIterate> history;
+  std::string message;  ///< why it stopped, when not converged
 };
 
 }  // namespace rotordyn::rotor

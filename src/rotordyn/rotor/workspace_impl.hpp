@@ -24,8 +24,9 @@ struct Workspace::Impl {
   std::array<double, 6> warm_z{};
   double warm_density = 0.0, warm_sound_speed = 0.0;
   HubMotion warm_hub;
-  Eigen::MatrixXd sensitivity;  ///< size(u) × 6; zero rows/columns where nothing is known yet
-  int predictions = 0;          ///< counter, for diagnostics
+  Eigen::MatrixXd sensitivity;   ///< size(u) × 6; zero rows/columns where nothing is known yet
+  int predictions = 0;           ///< counter, for diagnostics
+  long azimuth_evaluations = 0;  ///< Workspace::azimuth_evaluations()
 };
 
 /// Unknowns u = [coefficients (column-major); λ_i] of a warm solution.

@@ -84,8 +84,11 @@ void start_from_approximation(const TrimOptions& o, const ResidualFunction& appr
 }
 
 void check_options(const TrimOptions& o) {
-  if (o.method != "newton-broyden" && o.method != "seed001-thrust-moment") {
-    bad(fmt::format("unknown trim method '{}' (expected newton-broyden or seed001-thrust-moment)",
+  if (o.method != "newton-broyden" && o.method != "harmonic-balance" && o.method != "auto" &&
+      o.method != "seed001-thrust-moment") {
+    bad(
+        fmt::format("unknown trim method '{}' (expected auto, newton-broyden, harmonic-balance "
+                    "or seed001-thrust-moment)",
                     o.method));
   }
   if (!(o.tolerance > 0.0) || o.max_iterations < 1 || !(o.control_scale_rad > 0.0)) {
@@ -135,9 +138,14 @@ std::vector<std::string> TrimResult::unconverged() const {
 // ---- wind-tunnel trim ------------------------------------------------------------------------
 
 TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrimSpec& spec,
-                            const TrimOptions& options) {
+                            const TrimOptions& options, const CoupledTrimSolver& coupled) {
   check_options(options);
-  if (!evaluate) bad("wind-tunnel trim needs a rotor evaluator");
+  const bool automatic = options.method == "auto";
+  const bool simultaneous =
+      options.method == "harmonic-balance" || (automatic && static_cast<bool>(coupled));
+  if (simultaneous && !coupled)
+    bad("trim method harmonic-balance needs the rotor's coupled solver");
+  if (!evaluate && (!simultaneous || automatic)) bad("wind-tunnel trim needs a rotor evaluator");
   if (!(spec.radius_m > 0.0) || !(spec.tip_speed_m_s > 0.0)) {
     bad("wind-tunnel trim needs radius_m > 0 and tip_speed_m_s > 0");
   }
@@ -152,7 +160,7 @@ TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrim
                              spec.radius_m * spec.tip_speed_m_s * spec.tip_speed_m_s;
 
   TrimResult res;
-  res.method = options.method;
+  res.method = options.method == "auto" ? "newton-broyden" : options.method;
   res.alpha_shaft_rad = spec.operating_point.alpha_shaft_rad;
   res.phi_shaft_rad = spec.operating_point.phi_shaft_rad;
   res.unknown_names = {"theta0", "theta1c", "theta1s"};
@@ -220,6 +228,61 @@ TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrim
     };
     start_from_approximation(options, approx, x0, so);
   }
+  if (simultaneous) {
+    // Controls, inflow and blade harmonics in one Newton iteration (docs/theory/trim.md,
+    // "Simultaneous harmonic-balance trim"), from the first-harmonic trim.
+    rotor::CoupledTrimTargets targets;
+    targets.residual = [&](const rotor::RotorEvaluation& e, double* r) {
+      Eigen::VectorXd v;
+      residual_of(e, v);
+      r[0] = v[0];
+      r[1] = v[1];
+      r[2] = v[2];
+    };
+    targets.scale = {rscale[0], rscale[1], rscale[2]};
+    targets.tolerance = options.tolerance;
+    targets.max_iterations = options.max_iterations;
+    const rotor::CoupledTrimOutcome o =
+        coupled(spec.operating_point, rotor::Controls{x0[0], x0[1], x0[2]}, targets);
+    if (automatic && !o.converged) {
+      // Fall back to Newton–Broyden from the best iterate; say so in the result.
+      WindTunnelTrimSpec again = spec;
+      again.initial = o.controls;
+      TrimOptions nb = options;
+      nb.method = "newton-broyden";
+      nb.guess_from_first_harmonic = false;
+      TrimResult r = trim_wind_tunnel(evaluate, again, nb);
+      r.iterations += o.iterations;
+      r.evaluations += 1;
+      r.message = "harmonic-balance did not converge (" + o.message +
+                  "); newton-broyden from its best iterate" +
+                  (r.message.empty() ? std::string() : ": " + r.message);
+      return r;
+    }
+    res.method = "harmonic-balance";
+    res.converged = o.converged;
+    res.iterations = o.iterations;
+    res.evaluations = 1;
+    res.controls = o.controls;
+    res.rotor = o.evaluation;
+    res.residual_norm = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double sc = o.residuals[i] / rscale[i];
+      res.residual_norm = std::max(res.residual_norm, std::abs(sc));
+      res.residuals.push_back({names[i], o.residuals[i], units[i], sc,
+                               o.converged && std::abs(sc) <= options.tolerance});
+    }
+    for (std::size_t k = 0; k < o.history.size(); ++k) {
+      const auto& h = o.history[k];
+      res.history.push_back(
+          {static_cast<int>(k),
+           h.residual_norm,
+           {h.controls.theta0_rad, h.controls.theta1c_rad, h.controls.theta1s_rad}});
+    }
+    res.message = o.message;
+    finish_message(res);
+    return res;
+  }
   SolverResult sol;
   try {
     sol = solve_nonlinear(residual, x0, so);
@@ -270,7 +333,7 @@ VehicleBalance vehicle_balance(const FreeFlightTrimSpec& spec, const rotor::Roto
 TrimResult trim_free_flight(const RotorEvaluator& evaluate, const FreeFlightTrimSpec& spec,
                             const TrimOptions& options) {
   check_options(options);
-  if (options.method != "newton-broyden") {
+  if (options.method != "newton-broyden" && options.method != "auto") {
     bad(fmt::format("free-flight trim supports method newton-broyden only (got '{}')",
                     options.method));
   }
@@ -301,7 +364,7 @@ TrimResult trim_free_flight(const RotorEvaluator& evaluate, const FreeFlightTrim
     xscale.push_back(cs);
   }
   TrimResult res;
-  res.method = options.method;
+  res.method = "newton-broyden";
   res.unknown_names = {"theta0", "theta1c", "theta1s", "alpha_shaft"};
   if (spec.lateral) res.unknown_names.push_back("phi_shaft");
   res.has_tail_rotor = h.tail_rotor.has_value();

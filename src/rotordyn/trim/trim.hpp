@@ -32,9 +32,19 @@ struct AzimuthLoads {
 };
 using ThrustMomentFunction = std::function<AzimuthLoads(double psi_rad, double theta_rad)>;
 
+/// Simultaneous trim supplied by the rotor: rotor::solve_coupled_trim bound to a model, its
+/// response options and a workspace (method "harmonic-balance").
+using CoupledTrimSolver = std::function<rotor::CoupledTrimOutcome(
+    const rotor::OperatingPoint&, const rotor::Controls& initial,
+    const rotor::CoupledTrimTargets&)>;
+
 struct TrimOptions {
-  /// "newton-broyden" (default) or "seed001-thrust-moment" (wind-tunnel trim to zero flapping
-  /// only; needs WindTunnelTrimSpec::seed001).
+  /// "newton-broyden" (default), "harmonic-balance" (wind-tunnel trim: controls, inflow and
+  /// blade harmonics in one Newton iteration; needs a CoupledTrimSolver), "auto" (wind-tunnel
+  /// trim: harmonic-balance when a CoupledTrimSolver is given, then newton-broyden from its
+  /// best iterate if it does not converge; free-flight trim: newton-broyden) or
+  /// "seed001-thrust-moment" (wind-tunnel trim to zero flapping only; needs
+  /// WindTunnelTrimSpec::seed001). TrimResult::method names the method whose answer it is.
   std::string method = "newton-broyden";
   double tolerance = 1e-8;  ///< on the scaled residuals (see docs/theory/trim.md)
   int max_iterations = 50;
@@ -69,7 +79,10 @@ struct TrimResult {
   bool converged = false;
   std::string method;
   int iterations = 0;
-  int evaluations = 0;         ///< rotor evaluations (seed 001: thrust-moment evaluations)
+  int evaluations = 0;  ///< rotor evaluations (seed 001: thrust-moment evaluations)
+  /// Blade-equation evaluations at one azimuth spent by the trim (rotor::Workspace counter;
+  /// set by the caller that owns the workspace, e.g. `rotordyn run`; 0 when unknown).
+  long azimuth_evaluations = 0;
   double residual_norm = 0.0;  ///< max |scaled residual| at the returned point
   std::vector<NamedResidual> residuals;
   std::vector<std::string> unknown_names;
@@ -120,8 +133,9 @@ struct WindTunnelTrimSpec {
 /// Wind-tunnel trim: unknowns θ0, θ1c, θ1s; residuals C_T (or C_T/σ) − target and β1c, β1s
 /// (or the hub pitch and roll moments − targets). Never returns NaN: a case that cannot trim
 /// returns its best iterate with converged = false. Throws InputError for inconsistent specs.
+/// Method "harmonic-balance" uses `coupled` (required then) and `evaluate` not at all.
 TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrimSpec& spec,
-                            const TrimOptions& options = {});
+                            const TrimOptions& options = {}, const CoupledTrimSolver& coupled = {});
 
 // ---- free-flight (propulsive) trim -----------------------------------------------------------
 
