@@ -566,6 +566,50 @@ TEST(TrimRotorHarmonicBalance, AgreesWithNewtonBroydenAndIsCheaper) {
   }
 }
 
+// Autopilot trim (seed 000: integration + automatic pilot, "rotor trim ... in only five rotor
+// revolutions" to engineering accuracy): controls driven once per revolution by the inverse
+// first-harmonic control derivatives, gain 0.7, must converge to the conventional trim
+// (Newton–Broyden on time-marched responses, the same RK4 physics) to 1e-7 rad, and to the
+// harmonic-balance trim to within the difference of the two periodic solutions (RK4 at
+// 360 steps/rev against 17 harmonics: 2.5e-6 rad here, bound 5e-6). It must need far fewer
+// revolutions than the conventional method, and reach a 1e-3 scaled residual within 8.
+TEST(TrimRotorAutopilot, ConvergesToTheConventionalTrim) {
+  const rotor::RotorModel model(hsh_rotor_spec());
+  rotor::Workspace ws(model);
+  rotor::ResponseOptions ro;
+  const WindTunnelTrimSpec w = hsh_wind_tunnel(model, MomentTarget::kZeroFlapping);
+  long h_cost = 0, c_cost = 0, a_cost = 0;
+  const TrimResult h = trim_with(model, ws, ro, w, "harmonic-balance", &h_cost);
+  ro.method = rotor::ResponseMethod::kTimeIntegration;
+  const TrimResult c = trim_with(model, ws, ro, w, "newton-broyden", &c_cost);
+  const TrimResult a = trim_with(model, ws, ro, w, "autopilot", &a_cost);
+  ASSERT_TRUE(h.converged) << h.message;
+  ASSERT_TRUE(c.converged) << c.message;
+  ASSERT_TRUE(a.converged) << a.message;
+  EXPECT_EQ(a.method, "autopilot");
+  EXPECT_NEAR(a.controls.theta0_rad, c.controls.theta0_rad, 1e-7);
+  EXPECT_NEAR(a.controls.theta1c_rad, c.controls.theta1c_rad, 1e-7);
+  EXPECT_NEAR(a.controls.theta1s_rad, c.controls.theta1s_rad, 1e-7);
+  EXPECT_NEAR(a.controls.theta0_rad, h.controls.theta0_rad, 5e-6);
+  EXPECT_NEAR(a.controls.theta1c_rad, h.controls.theta1c_rad, 5e-6);
+  EXPECT_NEAR(a.controls.theta1s_rad, h.controls.theta1s_rad, 5e-6);
+  EXPECT_NEAR(a.rotor.CT / model.solidity(), 0.08, 1e-9);
+  EXPECT_LT(std::abs(a.rotor.beta1c_rad), 1e-8);
+  EXPECT_LT(std::abs(a.rotor.beta1s_rad), 1e-8);
+  EXPECT_EQ(a.revolutions, static_cast<int>(a.history.size()));
+  EXPECT_LT(a_cost, c_cost / 2);
+  int engineering = -1;  // first revolution whose scaled trim residual is below 1e-3
+  for (std::size_t k = 0; k < a.history.size(); ++k)
+    if (engineering < 0 && a.history[k].residual_norm < 1e-3) engineering = static_cast<int>(k) + 1;
+  EXPECT_GT(engineering, 0);
+  EXPECT_LE(engineering, 8);
+  std::printf(
+      "  autopilot: %d revolutions to 1e-8 (%d to 1e-3), %.0f sweeps; conventional %.0f sweeps "
+      "(%.0f revolution-equivalents); harmonic balance %.0f sweeps\n",
+      a.revolutions, engineering, a_cost / 36.0, c_cost / 36.0, c_cost / (4.0 * 360.0),
+      h_cost / 36.0);
+}
+
 // Beyond stall (as TrimRotorFailure.BeyondStallDoesNotConverge): the simultaneous trim ends
 // with converged = false, its best finite iterate with the rotor solved there, finite
 // residuals; "auto" then falls back to Newton–Broyden, which fails too, and says both.

@@ -3,6 +3,7 @@
 // periodic-response.md, hub-loads.md).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -912,21 +913,140 @@ RotorEvaluation evaluate(const RotorModel& model, const OperatingPoint& op,
 
 // ---- simultaneous harmonic-balance trim -----------------------------------------------------
 
-CoupledTrimOutcome solve_coupled_trim(const RotorModel& model, const OperatingPoint& op,
-                                      const Controls& initial, const CoupledTrimTargets& targets,
-                                      const ResponseOptions& opt, Workspace& ws) {
-  Workspace::Impl& w = ws.impl();
-  if (w.model != &model) throw InputError({}, "a Workspace constructed for the same RotorModel");
-  if (opt.method != ResponseMethod::kHarmonicBalance)
-    throw InputError({{}, 0, 0, "response.method"},
-                     "harmonic_balance for the harmonic-balance trim method");
+namespace {
+
+void check_targets(const CoupledTrimTargets& targets) {
   if (!targets.residual) throw InputError({{}, 0, 0, "trim"}, "trim residuals to solve for");
   for (double sc : targets.scale)
     if (!(sc > 0.0) || !std::isfinite(sc))
       throw InputError({{}, 0, 0, "trim"}, "positive, finite residual scales");
   if (!(targets.tolerance > 0.0) || targets.max_iterations < 1)
     throw InputError({{}, 0, 0, "trim"}, "a positive tolerance and at least one iteration");
+}
+
+// Autopilot trim (docs/theory/trim.md, "Autopilot trim"; seed 000 front matter and Paper C
+// §C.1: integration + automatic pilot, Peters, Kim & Chen 1983): revolution k integrates the
+// blade with controls u_k and inflow λ_k from the end state of revolution k − 1; its samples give
+// the mean loads, r_k = r(loads), and then u_{k+1} = u_k − G K⁻¹ r_k, λ_{k+1} = λ_mom(C_T,k).
+CoupledTrimOutcome autopilot_trim(const RotorModel& model, const OperatingPoint& op,
+                                  const Controls& initial, const CoupledTrimTargets& targets,
+                                  const ResponseOptions& opt, Workspace& ws) {
+  Workspace::Impl& w = ws.impl();
+  const Eigen::Matrix3d K = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+      targets.control_derivative.data());
+  const Eigen::FullPivLU<Eigen::Matrix3d> Klu(K);
+  if (!K.allFinite() || !Klu.isInvertible())
+    throw InputError({{}, 0, 0, "trim.method"},
+                     "an invertible control-derivative matrix for the autopilot trim");
+  if (!(targets.autopilot_gain > 0.0 && targets.autopilot_gain <= 1.5))
+    throw InputError({{}, 0, 0, "trim.autopilot_gain"}, "a gain in (0, 1.5]");
+  const RotorSpec& sp = model.spec();
+  const Flow fl = flow_of(model, op);
+  const double rhoA_VR2 =
+      op.density_kg_m3 * model.disk_area_m2() * model.tip_speed_m_s() * model.tip_speed_m_s();
+  const int M = model.azimuth_steps();
+  const int S = opt.steps_per_rev > 0 ? opt.steps_per_rev : 10 * M;
+  if (S % M != 0)
+    throw InputError({{}, 0, 0, "analysis.steps_per_rev"},
+                     "RK4 steps per revolution that are a multiple of the azimuth steps (" +
+                         std::to_string(M) + ")");
+  const int H = opt.harmonics > 0 ? opt.harmonics : (M - 1) / 2;
+  const int n2 = model.state_dimension();
+  inflow::MomentumOptions mo;
+  mo.kappa = sp.induced_power_factor;
+  double lam_i = sp.inflow_model == InflowModel::kPrescribed
+                     ? sp.prescribed_lambda_i
+                     : estimate_lambda_i(model, initial, fl, mo);
+  Controls u = initial;
+  Eigen::VectorXd x =
+      closed_form_seed(model, op, initial, fl.mu, fl.lambda_c + lam_i, H).value(0.0);
+  const long before = w.azimuth_evaluations;
+  CoupledTrimOutcome out;
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd f(n2);
+  for (int rev = 0; rev < targets.max_iterations; ++rev) {
+    const BladeSystem sys(model, op, u, lam_i, opt.hub_motion);
+    const Eigen::MatrixXd traj = periodic::integrate_rk4(sys, x, 0.0, kTwoPi / S, S);
+    w.azimuth_evaluations += 4L * S + 2L * M;
+    ++out.revolutions;
+    Solved s;
+    s.sol.states.resize(n2, M);
+    s.sol.derivatives.resize(n2, M);
+    s.sol.psi_rad.resize(static_cast<std::size_t>(M));
+    for (int j = 0; j < M; ++j) {
+      s.sol.states.col(j) = traj.col(j * (S / M));
+      sys.derivative(kTwoPi * j / M, s.sol.states.col(j), f);
+      s.sol.derivatives.col(j) = f;
+      s.sol.psi_rad[static_cast<std::size_t>(j)] = kTwoPi * j / M;
+    }
+    s.sol.series = periodic::fourier_from_samples(s.sol.states, H);
+    const Eigen::VectorXd x_end = traj.col(S);
+    const double change = (x_end - x).cwiseAbs().maxCoeff();
+    s.sol.residual_norm = change;
+    s.sol.converged = change <= opt.tolerance * std::max(1.0, x.cwiseAbs().maxCoeff());
+    fill_details(model, BladeSystemAccess::context(sys), s);
+    const double CT = s.hub_mean.Fz_N / rhoA_VR2;
+    const double lam_next = sp.inflow_model == InflowModel::kPrescribed
+                                ? lam_i
+                                : momentum_lambda_i(CT, fl.mu, fl.lambda_c, mo);
+    const bool inflow_ok = std::abs(lam_next - lam_i) <= opt.inflow_tolerance;
+    const RotorResponse r = finish_response(model, op, u, opt, fl, rhoA_VR2, s, lam_i,
+                                            s.sol.converged && inflow_ok, false);
+    std::array<double, 3> res{};
+    targets.residual(r.evaluation(), res.data());
+    double g = 0.0;
+    for (int k = 0; k < 3; ++k)
+      g = std::max(g, std::abs(res[static_cast<std::size_t>(k)] /
+                               targets.scale[static_cast<std::size_t>(k)]));
+    out.history.push_back({u, g});
+    out.iterations = rev + 1;
+    const bool finite = std::isfinite(g) && x_end.allFinite() && std::isfinite(lam_next);
+    if (finite && g < best) {
+      best = g;
+      out.controls = u;
+      out.evaluation = r.evaluation();
+      out.residuals = res;
+    }
+    if (!finite) break;
+    if (g <= targets.tolerance && s.sol.converged && inflow_ok) {
+      out.converged = true;
+      out.controls = u;
+      out.evaluation = r.evaluation();
+      out.residuals = res;
+      break;
+    }
+    // −G K⁻¹ r (the inverse control-derivative gain of the automatic pilot).
+    const Eigen::Vector3d du =
+        -targets.autopilot_gain * Klu.solve(Eigen::Vector3d(res[0], res[1], res[2]));
+    u = {u.theta0_rad + du(0), u.theta1c_rad + du(1), u.theta1s_rad + du(2)};
+    if (std::abs(u.theta0_rad) > 1.0 || std::abs(u.theta1c_rad) > 1.0 ||
+        std::abs(u.theta1s_rad) > 1.0)
+      break;
+    x = x_end;
+    lam_i = lam_next;
+  }
+  if (!out.converged)
+    out.message = "the autopilot trim did not converge in " + std::to_string(out.revolutions) +
+                  " revolutions (best scaled trim residual " + std::to_string(best) + ")";
+  out.azimuth_evaluations = w.azimuth_evaluations - before;
+  w.warm_valid = false;
+  return out;
+}
+
+}  // namespace
+
+CoupledTrimOutcome solve_coupled_trim(const RotorModel& model, const OperatingPoint& op,
+                                      const Controls& initial, const CoupledTrimTargets& targets,
+                                      const ResponseOptions& opt, Workspace& ws) {
+  Workspace::Impl& w = ws.impl();
+  if (w.model != &model) throw InputError({}, "a Workspace constructed for the same RotorModel");
+  check_targets(targets);
   check_controls(initial);
+  if (targets.method == CoupledTrimMethod::kAutopilot)
+    return autopilot_trim(model, op, initial, targets, opt, ws);
+  if (opt.method != ResponseMethod::kHarmonicBalance)
+    throw InputError({{}, 0, 0, "response.method"},
+                     "harmonic_balance for the harmonic-balance trim method");
   const RotorSpec& sp = model.spec();
   const Flow fl = flow_of(model, op);
   const double rhoA_VR2 =

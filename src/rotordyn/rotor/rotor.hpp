@@ -317,12 +317,16 @@ RotorEvaluation evaluate(const RotorModel& model, const OperatingPoint& op,
                          const Controls& controls, const ResponseOptions& options,
                          Workspace& workspace);
 
-/// Simultaneous harmonic-balance trim (docs/theory/trim.md): the blade harmonics, the inflow
-/// and the three controls are the unknowns of one Newton iteration, with the targets'
-/// residuals as extra constraints on the period means (constrained harmonic balance). Needs
-/// ResponseMethod::kHarmonicBalance. Starts from `initial` (and the workspace's warm solution
-/// when options.warm_start). Never throws on non-convergence: converged = false with the last
-/// iterate; bad input throws InputError.
+/// Trims that need the rotor's internals (docs/theory/trim.md), by targets.method:
+/// - kHarmonicBalance: the blade harmonics, the inflow and the three controls are the unknowns
+///   of one Newton iteration, with the targets' residuals as extra constraints on the period
+///   means (constrained harmonic balance). Needs ResponseMethod::kHarmonicBalance. Starts from
+///   `initial` (and the workspace's warm solution when options.warm_start).
+/// - kAutopilot: RK4 time integration (options.steps_per_rev) revolution after revolution; after
+///   each one the inflow follows the momentum thrust and the controls move by −G K⁻¹ r of that
+///   revolution's mean loads, until trim residuals, periodicity and inflow all converge.
+/// Never throws on non-convergence: converged = false with the best iterate; bad input throws
+/// InputError.
 CoupledTrimOutcome solve_coupled_trim(const RotorModel& model, const OperatingPoint& op,
                                       const Controls& initial, const CoupledTrimTargets& targets,
                                       const ResponseOptions& options, Workspace& workspace);

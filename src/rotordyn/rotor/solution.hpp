@@ -60,12 +60,22 @@ struct RotorEvaluation {
 /// Targets of a simultaneous trim (docs/theory/trim.md, "Simultaneous harmonic-balance trim"):
 /// three residuals of the mean rotor quantities, r(e) = 0, solved together with the blade
 /// motion and the inflow. The trim converges when every |r_k| / scale_k ≤ tolerance.
+enum class CoupledTrimMethod {
+  kHarmonicBalance,  ///< controls, inflow and harmonics in one Newton iteration
+  kAutopilot  ///< time integration, controls updated every revolution by −G K⁻¹ r (seed 000)
+};
+
 struct CoupledTrimTargets {
   /// Writes r[0..2] for the rotor state `e` (hub loads in the analysis frame, as evaluate()).
   std::function<void(const RotorEvaluation& e, double* r)> residual;
   std::array<double, 3> scale{1.0, 1.0, 1.0};
   double tolerance = 1e-8;
-  int max_iterations = 40;  ///< Newton iterations of the coupled system
+  int max_iterations = 40;  ///< Newton iterations (harmonic balance) or revolutions (autopilot)
+  CoupledTrimMethod method = CoupledTrimMethod::kHarmonicBalance;
+  /// Autopilot: control derivative K = ∂r/∂(θ0, θ1c, θ1s) [residual units per rad], row-major
+  /// (e.g. from the first-harmonic approximation); required for kAutopilot.
+  std::array<double, 9> control_derivative{};
+  double autopilot_gain = 0.7;  ///< G (0 < G ≤ 1.5)
 };
 
 /// One iterate of a simultaneous trim: controls at the start of a Newton iteration and the
@@ -80,7 +90,8 @@ struct CoupledTrimOutcome {
   Controls controls;                  ///< the last iterate
   RotorEvaluation evaluation;         ///< the rotor at `controls`
   std::array<double, 3> residuals{};  ///< r(evaluation), unscaled
-  int iterations = 0;                 ///< Newton iterations
+  int iterations = 0;                 ///< Newton iterations or autopilot revolutions
+  int revolutions = 0;                ///< rotor revolutions integrated (autopilot)
   long azimuth_evaluations = 0;       ///< blade-equation evaluations at one azimuth
   std::vector<CoupledTrimIterate> history;
   std::string message;  ///< why it stopped, when not converged

@@ -85,12 +85,13 @@ void start_from_approximation(const TrimOptions& o, const ResidualFunction& appr
 
 void check_options(const TrimOptions& o) {
   if (o.method != "newton-broyden" && o.method != "harmonic-balance" && o.method != "auto" &&
-      o.method != "seed001-thrust-moment") {
+      o.method != "autopilot" && o.method != "seed001-thrust-moment") {
     bad(
-        fmt::format("unknown trim method '{}' (expected auto, newton-broyden, harmonic-balance "
-                    "or seed001-thrust-moment)",
+        fmt::format("unknown trim method '{}' (expected auto, newton-broyden, harmonic-balance, "
+                    "autopilot or seed001-thrust-moment)",
                     o.method));
   }
+  if (!(o.autopilot_gain > 0.0 && o.autopilot_gain <= 1.5)) bad("autopilot gain in (0, 1.5]");
   if (!(o.tolerance > 0.0) || o.max_iterations < 1 || !(o.control_scale_rad > 0.0)) {
     bad("trim options: tolerance and control_scale_rad must be > 0, max_iterations >= 1");
   }
@@ -141,10 +142,11 @@ TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrim
                             const TrimOptions& options, const CoupledTrimSolver& coupled) {
   check_options(options);
   const bool automatic = options.method == "auto";
-  const bool simultaneous =
-      options.method == "harmonic-balance" || (automatic && static_cast<bool>(coupled));
+  const bool autopilot = options.method == "autopilot";
+  const bool simultaneous = options.method == "harmonic-balance" || autopilot ||
+                            (automatic && static_cast<bool>(coupled));
   if (simultaneous && !coupled)
-    bad("trim method harmonic-balance needs the rotor's coupled solver");
+    bad(fmt::format("trim method {} needs the rotor's coupled solver", options.method));
   if (!evaluate && (!simultaneous || automatic)) bad("wind-tunnel trim needs a rotor evaluator");
   if (!(spec.radius_m > 0.0) || !(spec.tip_speed_m_s > 0.0)) {
     bad("wind-tunnel trim needs radius_m > 0 and tip_speed_m_s > 0");
@@ -242,6 +244,29 @@ TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrim
     targets.scale = {rscale[0], rscale[1], rscale[2]};
     targets.tolerance = options.tolerance;
     targets.max_iterations = options.max_iterations;
+    if (autopilot) {
+      // Inverse control-derivative gain: the first-harmonic Jacobian when there is one, else
+      // forward differences of the rotor at the start.
+      targets.method = rotor::CoupledTrimMethod::kAutopilot;
+      targets.max_iterations = options.max_revolutions;
+      targets.autopilot_gain = options.autopilot_gain;
+      Eigen::MatrixXd K = so.initial_jacobian;
+      if (K.rows() != 3 || K.cols() != 3) {
+        K.resize(3, 3);
+        Eigen::VectorXd r0, rp;
+        if (!residual(x0, r0)) bad("the rotor cannot be evaluated at the initial controls");
+        for (int j = 0; j < 3; ++j) {
+          Eigen::VectorXd xp = x0;
+          const double h = options.fd_relative_step * std::max(std::abs(x0[j]), cs);
+          xp[j] += h;
+          if (!residual(xp, rp)) bad("the rotor cannot be evaluated near the initial controls");
+          K.col(j) = (rp - r0) / h;
+        }
+      }
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          targets.control_derivative[static_cast<std::size_t>(3 * i + j)] = K(i, j);
+    }
     const rotor::CoupledTrimOutcome o =
         coupled(spec.operating_point, rotor::Controls{x0[0], x0[1], x0[2]}, targets);
     if (automatic && !o.converged) {
@@ -259,7 +284,8 @@ TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrim
                   (r.message.empty() ? std::string() : ": " + r.message);
       return r;
     }
-    res.method = "harmonic-balance";
+    res.method = autopilot ? "autopilot" : "harmonic-balance";
+    res.revolutions = o.revolutions;
     res.converged = o.converged;
     res.iterations = o.iterations;
     res.evaluations = 1;

@@ -39,10 +39,12 @@ using CoupledTrimSolver = std::function<rotor::CoupledTrimOutcome(
     const rotor::CoupledTrimTargets&)>;
 
 struct TrimOptions {
-  /// "newton-broyden" (default), "harmonic-balance" (wind-tunnel trim: controls, inflow and
-  /// blade harmonics in one Newton iteration; needs a CoupledTrimSolver), "auto" (wind-tunnel
-  /// trim: harmonic-balance when a CoupledTrimSolver is given, then newton-broyden from its
-  /// best iterate if it does not converge; free-flight trim: newton-broyden) or
+  /// "newton-broyden" (default); "harmonic-balance" (wind-tunnel trim: controls, inflow and
+  /// blade harmonics in one Newton iteration; needs a CoupledTrimSolver); "autopilot"
+  /// (wind-tunnel trim: time integration with the controls driven once per revolution by the
+  /// inverse control-derivative gain; needs a CoupledTrimSolver); "auto" (wind-tunnel trim:
+  /// harmonic-balance when a CoupledTrimSolver is given, then newton-broyden from its best
+  /// iterate if it does not converge; free-flight trim: newton-broyden); or
   /// "seed001-thrust-moment" (wind-tunnel trim to zero flapping only; needs
   /// WindTunnelTrimSpec::seed001). TrimResult::method names the method whose answer it is.
   std::string method = "newton-broyden";
@@ -57,6 +59,9 @@ struct TrimOptions {
   /// differences of the rotor (docs/theory/trim.md, "Solver cost"). The converged point and the
   /// tolerance are those of the real rotor; the approximation only changes the path.
   std::optional<FirstHarmonicRotor> approximation;
+  /// Method "autopilot": revolutions before giving up, and the gain G of u ← u − G K⁻¹ r.
+  int max_revolutions = 200;
+  double autopilot_gain = 0.7;
   bool guess_from_first_harmonic = true;     ///< with `approximation`: start at its trim
   bool jacobian_from_first_harmonic = true;  ///< with `approximation`: its Jacobian first
 };
@@ -80,6 +85,7 @@ struct TrimResult {
   std::string method;
   int iterations = 0;
   int evaluations = 0;  ///< rotor evaluations (seed 001: thrust-moment evaluations)
+  int revolutions = 0;  ///< rotor revolutions integrated by the trim itself (autopilot)
   /// Blade-equation evaluations at one azimuth spent by the trim (rotor::Workspace counter;
   /// set by the caller that owns the workspace, e.g. `rotordyn run`; 0 when unknown).
   long azimuth_evaluations = 0;
