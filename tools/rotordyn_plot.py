@@ -12,6 +12,12 @@ recognised from the header written by rotordyn::io::CsvTable ("name [unit]" cell
   columns "r/R [-]" and "psi [deg]" first  (r, psi) map over the rotor disk: one polar
                                            contour plot per value column
   first column "r/R [-]"                   spanwise distribution: curves against r/R
+  first columns "r/R [-]", "r [m]"         mode shape (modes analysis): curves against r/R,
+                                           the r [m] column is not drawn
+  first columns "speed_ratio [-]",         fan plot (modes analysis): mode frequencies
+    "rotor_speed [rpm]"                    against rotor speed, with the 1, 2, ... /rev lines
+                                           ("nP [Hz]" columns) dashed and the nominal speed
+                                           (speed_ratio 1) marked
   first column "iteration [-]"             convergence history (log scale for residuals)
   first column "alpha [deg]"               airfoil table: one subplot per coefficient,
                                            one curve per Mach number if a "Mach" column
@@ -104,7 +110,12 @@ def classify(columns):
     if is_column(first, "r/R", "-"):
         if len(columns) >= 3 and is_column(columns[1], "psi", "deg"):
             return "disk_map"
+        if len(columns) >= 3 and is_column(columns[1], "r", "m"):
+            return "mode_shape"
         return "spanwise"
+    if (is_column(first, "speed_ratio", "-") and len(columns) >= 3
+            and is_column(columns[1], "rotor_speed", "rpm")):
+        return "fan_plot"
     if is_column(first, "iteration", "-"):
         return "convergence"
     if first.name.lower() in ("alpha", "aoa") and first.unit.lower() == "deg":
@@ -199,6 +210,49 @@ def curves_figure(columns, data, title, x_index=0, log_when_useful=False):
     return [("", figure)]
 
 
+PER_REV_COLUMN = re.compile(r"^\d+P$")
+
+
+def fan_plot_figures(columns, data, title):
+    """Campbell (fan) diagram: mode frequencies [Hz] against rotor speed [rpm], the n/rev
+    excitation lines dashed and labelled at their right end, the nominal speed marked."""
+    figure, axes = plt.subplots(figsize=(8.0, 6.0))
+    order = np.argsort(data[:, 1], kind="stable")
+    rpm = data[order, 1]
+    top = 0.0
+    for index in range(2, len(columns)):
+        if not PER_REV_COLUMN.match(columns[index].name):
+            values = data[order, index]
+            axes.plot(rpm, values, marker=".", label=columns[index].name)
+            finite = values[np.isfinite(values)]
+            if finite.size:
+                top = max(top, float(finite.max()))
+    for index in range(2, len(columns)):
+        if PER_REV_COLUMN.match(columns[index].name):
+            values = data[order, index]
+            axes.plot(rpm, values, linestyle="--", color="0.6", linewidth=0.8)
+            if len(rpm) and values[-1] <= 1.05 * top:
+                axes.annotate(columns[index].name, (rpm[-1], values[-1]), fontsize="small",
+                              color="0.4", xytext=(3, 0), textcoords="offset points")
+    nominal = data[np.isclose(data[:, 0], 1.0), 1]
+    if nominal.size:
+        axes.axvline(float(nominal[0]), color="k", linewidth=0.8, alpha=0.5)
+    axes.set_ylim(0.0, 1.05 * top if top > 0.0 else None)
+    axes.set_xlabel(columns[1].label())
+    axes.set_ylabel("frequency [Hz]")
+    axes.grid(True, alpha=0.3)
+    axes.legend(fontsize="small", loc="upper left")
+    figure.suptitle(title)
+    figure.tight_layout()
+    return [("", figure)]
+
+
+def mode_shape_figures(columns, data, title):
+    """Mode shape: every field against r/R, without the dimensional radius column."""
+    keep = [0] + list(range(2, len(columns)))
+    return curves_figure([columns[i] for i in keep], data[:, keep], title)
+
+
 def airfoil_figures(columns, data, title):
     mach_index = None
     if len(columns) >= 3 and columns[1].name.lower() in ("mach", "m"):
@@ -288,6 +342,10 @@ def plot_table(path, root, out_dir):
         figures = disk_map_figures(columns, data, title)
     elif kind == "airfoil":
         figures = airfoil_figures(columns, data, title)
+    elif kind == "fan_plot":
+        figures = fan_plot_figures(columns, data, title)
+    elif kind == "mode_shape":
+        figures = mode_shape_figures(columns, data, title)
     else:
         figures = curves_figure(columns, data, title, log_when_useful=(kind == "convergence"))
     rel_dir = os.path.dirname(os.path.relpath(path, root))

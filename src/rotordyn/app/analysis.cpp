@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <ostream>
 
@@ -63,10 +64,160 @@ nlohmann::json harmonics_json(const std::array<std::vector<rotor::Harmonic>, 6>&
 
 }  // namespace
 
+namespace {
+
+const char* kFieldNames[6] = {"u", "v", "v_slope", "w", "w_slope", "phi"};
+const char* kFieldUnits[6] = {"m/kg^0.5", "m/kg^0.5", "1/kg^0.5",
+                              "m/kg^0.5", "1/kg^0.5", "rad/kg^0.5"};
+
+// results.json `modes` and the mode-shape and fan-plot CSV tables (docs/results.md).
+void record_modes(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDirectory& dir) {
+  const double omega = s.rotor.rotor_speed_rad_s, R = s.rotor.radius_m;
+  nlohmann::json mj;
+  mj["method"] = s.modes.method;
+  mj["rotor_speed_rad_s"] = omega;
+  mj["rotor_speed_rpm"] = omega * 30.0 / kPi;
+  mj["about"] =
+      "undamped rotating modes about the undeformed blade (no Coriolis, no damper in the "
+      "eigenproblem); shapes mass-normalised (x^T M x = 1, SI), one CSV per mode at the "
+      "element end nodes";
+  nlohmann::json blades = nlohmann::json::array();
+  for (const BladeModesOutcome& b : o.modes) {
+    const int ne = static_cast<int>(b.beam.elements.size());
+    std::vector<double> r_nodes = {b.beam.root_radius_m};
+    for (const blade::BeamSection& e : b.beam.elements)
+      r_nodes.push_back(r_nodes.back() + e.length_m);
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t m = 0; m < b.modes.size(); ++m) {
+      const blade::BeamMode& x = b.modes[m];
+      nlohmann::json mode = {{"index", m + 1},
+                             {"frequency_per_rev", x.frequency_per_rev},
+                             {"frequency_Hz", x.frequency_Hz},
+                             {"frequency_rad_s", x.frequency_rad_s},
+                             {"eigenvalue_rad2_s2", x.eigenvalue_rad2_s2},
+                             {"type", blade::to_string(x.kind)},
+                             {"energy_fractions",
+                              {{"flap", x.flap_fraction},
+                               {"lag", x.lag_fraction},
+                               {"torsion", x.torsion_fraction},
+                               {"axial", x.axial_fraction}}},
+                             {"lag_damper_damping_ratio", x.lag_damper_damping_ratio},
+                             {"selected", bool(b.selected[m])}};
+      if (x.symmetry != blade::BeamModeSymmetry::kSingleBlade)
+        mode["symmetry"] = blade::to_string(x.symmetry);
+      if (s.modes.shapes) {
+        const std::string name = fmt::format("mode_shape_blade{}_mode{:02d}.csv", b.blade, m + 1);
+        std::vector<io::CsvColumn> cols = {{"r/R", "-"}, {"r", "m"}};
+        for (int f = 0; f < 6; ++f) cols.push_back({kFieldNames[f], kFieldUnits[f]});
+        io::CsvTable t(cols);
+        for (int i = 0; i <= ne; ++i) {
+          std::vector<double> row = {r_nodes[i] / R, r_nodes[i]};
+          for (int f = 0; f < 6; ++f)
+            row.push_back(x.shape(blade::beam_node_dof(i, static_cast<blade::BeamNodeDof>(f))));
+          t.add_row(row);
+        }
+        dir.add_table(name, t);
+        mode["shape_file"] = name;
+      }
+      list.push_back(mode);
+    }
+    nlohmann::json bj = {{"blade", b.blade},
+                         {"modified", b.modified},
+                         {"elements", ne},
+                         {"root_radius_m", b.beam.root_radius_m},
+                         {"modes", list}};
+    if (!b.modified) {
+      std::vector<int> same;
+      for (int k = 1; k <= s.rotor.num_blades; ++k)
+        if (!s.structure.blade_modified(k - 1)) same.push_back(k);
+      bj["blades_identical"] = same;
+    }
+    if (b.fan) {
+      const blade::FanPlot& fan = *b.fan;
+      std::size_t nm = 0;
+      for (const auto& f : fan.frequency_Hz) nm = std::max(nm, f.size());
+      // Excitation lines up to the highest mode at the top speed (at least N/rev).
+      double top_per_rev = 0.0;
+      const double top_rev_s = fan.rotor_speed_rad_s.back() / (2.0 * kPi);
+      if (top_rev_s > 0.0 && !fan.frequency_Hz.back().empty())
+        top_per_rev = fan.frequency_Hz.back().back() / top_rev_s;
+      const int lines =
+          s.modes.fan_per_rev_lines > 0
+              ? s.modes.fan_per_rev_lines
+              : std::max(s.rotor.num_blades, static_cast<int>(std::ceil(top_per_rev)));
+      std::vector<io::CsvColumn> cols = {{"speed_ratio", "-"}, {"rotor_speed", "rpm"}};
+      for (std::size_t m = 0; m < nm; ++m) cols.push_back({fmt::format("mode{}", m + 1), "Hz"});
+      for (int n = 1; n <= lines; ++n) cols.push_back({fmt::format("{}P", n), "Hz"});
+      io::CsvTable t(cols);
+      for (std::size_t i = 0; i < fan.speed_ratio.size(); ++i) {
+        std::vector<double> row = {fan.speed_ratio[i], fan.rotor_speed_rad_s[i] * 30.0 / kPi};
+        for (std::size_t m = 0; m < nm; ++m)
+          row.push_back(m < fan.frequency_Hz[i].size() ? fan.frequency_Hz[i][m]
+                                                       : std::numeric_limits<double>::quiet_NaN());
+        for (int n = 1; n <= lines; ++n) row.push_back(n * fan.rotor_speed_rad_s[i] / (2.0 * kPi));
+        t.add_row(row);
+      }
+      const std::string name = fmt::format("fan_plot_blade{}.csv", b.blade);
+      dir.add_table(name, t);
+      bj["fan_plot"] = {{"file", name},
+                        {"speeds", fan.speed_ratio.size()},
+                        {"max_speed_ratio", fan.speed_ratio.back()},
+                        {"per_rev_lines", lines},
+                        {"mode_order", "by frequency at each speed (no tracking)"}};
+    }
+    blades.push_back(bj);
+  }
+  mj["blades"] = blades;
+  dir.json()["modes"] = mj;
+}
+
+// The `modes` analysis: blade 1 and every modified blade (identical blades share blade 1's).
+std::vector<BladeModesOutcome> run_modes(const spec::CaseSpec& s, std::ostream* progress) {
+  std::vector<BladeModesOutcome> out;
+  const double omega = s.rotor.rotor_speed_rad_s;
+  blade::ModeSelectionRule rule;
+  rule.kind = s.modes.selection == spec::ModesSpec::Selection::kCount
+                  ? blade::ModeSelectionRule::Kind::kCount
+                  : (s.modes.selection == spec::ModesSpec::Selection::kMaxFrequency
+                         ? blade::ModeSelectionRule::Kind::kMaxFrequency
+                         : blade::ModeSelectionRule::Kind::kByType);
+  rule.count = s.modes.select_count;
+  rule.max_frequency_per_rev = s.modes.select_max_per_rev;
+  rule.per_type = s.modes.select_by_type;
+  bool baseline_done = false;  // the first unmodified blade stands for all unmodified ones
+  for (int k = 0; k < s.rotor.num_blades; ++k) {
+    if (!s.structure.blade_modified(k)) {
+      if (baseline_done) continue;
+      baseline_done = true;
+    }
+    BladeModesOutcome b;
+    b.blade = k + 1;
+    b.modified = s.structure.blade_modified(k);
+    b.beam = s.structure.blade_for(k);
+    if (progress) {
+      *progress << fmt::format("rotordyn: modes of blade {} ({} elements, {})\n", b.blade,
+                               b.beam.elements.size(), s.modes.method);
+    }
+    b.modes = blade::beam_modes(b.beam, omega, s.modes.count);
+    b.selected = blade::select_modes(b.modes, rule);
+    if (s.modes.fan_plot) {
+      b.fan = blade::fan_plot(b.beam, omega, s.modes.fan_max_speed_ratio, s.modes.fan_speeds,
+                              s.modes.count);
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+}  // namespace
+
 CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
+  CaseOutcome out;
+  if (has_analysis(s, "modes")) out.modes = run_modes(s, progress);
+  if (!has_analysis(s, "trim") && !has_analysis(s, "response")) return out;
+  out.rotor_ran = true;
   const rotor::RotorModel model(s.rotor);
   rotor::Workspace workspace(model);
-  CaseOutcome out;
   out.solidity = model.solidity();
   out.operating_point = operating_point(s);
   rotor::Controls controls = s.controls;
@@ -84,6 +235,7 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
     trim::TrimOptions trim_options = s.trim.options;
     trim_options.approximation = trim::first_harmonic_approximation(
         model, s.atmosphere.density_kg_m3, s.atmosphere.speed_of_sound_m_s);
+    const long evaluations_before = workspace.azimuth_evaluations();
     if (s.trim.kind == spec::TrimSpec::Kind::kWindTunnel) {
       trim::WindTunnelTrimSpec w;
       w.operating_point = out.operating_point;
@@ -104,7 +256,15 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
             CT * out.operating_point.density_kg_m3 * model.disk_area_m2() * tip * tip;
         w.seed001 = trim::seed001_problem(model, out.operating_point, thrust_N);
       }
-      out.trim = trim::trim_wind_tunnel(evaluator, w, trim_options);
+      const trim::CoupledTrimSolver coupled = [&](const rotor::OperatingPoint& op,
+                                                  const rotor::Controls& c0,
+                                                  const rotor::CoupledTrimTargets& targets) {
+        return rotor::solve_coupled_trim(model, op, c0, targets, fast, workspace);
+      };
+      // (read_case refuses method harmonic-balance with a time-integration response.)
+      const bool hb = s.response.method == rotor::ResponseMethod::kHarmonicBalance;
+      out.trim = trim::trim_wind_tunnel(evaluator, w, trim_options,
+                                        hb ? coupled : trim::CoupledTrimSolver{});
     } else {
       trim::FreeFlightTrimSpec f;
       f.helicopter = s.airframe.helicopter;
@@ -120,6 +280,7 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
       out.operating_point.alpha_shaft_rad = out.trim->alpha_shaft_rad;
       out.operating_point.phi_shaft_rad = out.trim->phi_shaft_rad;
     }
+    out.trim->azimuth_evaluations = workspace.azimuth_evaluations() - evaluations_before;
     controls = out.trim->controls;
     out.converged = out.trim->converged;
     if (progress) {
@@ -141,6 +302,8 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
   nlohmann::json& j = dir.json();
   j["case"] = s.understood;
   j["converged"] = o.converged;
+  if (!o.modes.empty()) record_modes(s, o, dir);
+  if (!o.rotor_ran) return;
   const rotor::RotorResponse& r = o.response;
 
   const rotor::Controls& c = o.trim ? o.trim->controls : s.controls;
@@ -164,7 +327,11 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
     tj["type"] = s.trim.kind == spec::TrimSpec::Kind::kWindTunnel ? "wind-tunnel" : "free-flight";
     tj["iterations"] = t.iterations;
     tj["rotor_evaluations"] = t.evaluations;
+    // Solver cost in rotor-disk sweeps: blade-equation evaluations / azimuth steps.
+    tj["airload_sweeps"] =
+        io::json_number(static_cast<double>(t.azimuth_evaluations) / s.rotor.aero.azimuth_steps);
     tj["revolutions"] = r.revolutions;
+    tj["trim_revolutions"] = t.revolutions;  // integrated by the trim itself (autopilot)
     tj["residual_norm"] = io::json_number(t.residual_norm);
     nlohmann::json res = nlohmann::json::array();
     for (const trim::NamedResidual& n : t.residuals) {
@@ -370,6 +537,27 @@ void print_summary(const spec::CaseSpec& s, const CaseOutcome& o, std::ostream& 
   const rotor::RotorResponse& r = o.response;
   const rotor::Controls& c = o.trim ? o.trim->controls : s.controls;
   out << fmt::format("rotordyn {}: case '{}'\n", ROTORDYN_VERSION, s.name);
+  for (const BladeModesOutcome& b : o.modes) {
+    std::string which;
+    if (b.modified) {
+      which = " (modified)";
+    } else if (s.rotor.num_blades > 1) {
+      std::string list;
+      for (int k = 1; k <= s.rotor.num_blades; ++k)
+        if (!s.structure.blade_modified(k - 1))
+          list += (list.empty() ? "" : ", ") + std::to_string(k);
+      which = " (blades " + list + ")";
+    }
+    out << fmt::format("  modes       blade {}{} ({}), per rev at {:.1f} rpm:\n", b.blade, which,
+                       s.modes.method, s.rotor.rotor_speed_rad_s * 30.0 / kPi);
+    for (std::size_t m = 0; m < b.modes.size(); ++m) {
+      const blade::BeamMode& x = b.modes[m];
+      out << fmt::format("    {:>2}  {:8.4f}/rev {:9.3f} Hz  {:<7} {}\n", m + 1,
+                         x.frequency_per_rev, x.frequency_Hz, blade::to_string(x.kind),
+                         b.selected[m] ? "selected" : "");
+    }
+  }
+  if (!o.rotor_ran) return;
   if (o.trim) {
     const trim::TrimResult& t = *o.trim;
     out << fmt::format(

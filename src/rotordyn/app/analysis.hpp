@@ -4,9 +4,12 @@
 
 #include <iosfwd>
 #include <optional>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "rotordyn/blade/beam_modes.hpp"
+#include "rotordyn/blade/modal_analysis.hpp"
 #include "rotordyn/io/results.hpp"
 #include "rotordyn/rotor/rotor.hpp"
 #include "rotordyn/spec/case_spec.hpp"
@@ -14,16 +17,28 @@
 
 namespace rotordyn::app {
 
+/// The `modes` analysis of one distinct blade (blade 1, and every blade with modifiers).
+struct BladeModesOutcome {
+  int blade = 1;          ///< 1-based blade number
+  bool modified = false;  ///< has span modifiers (damage)
+  blade::BeamBlade beam;  ///< the blade as analysed (modifiers applied, elements split)
+  std::vector<blade::BeamMode> modes;
+  std::vector<bool> selected;  ///< modal-reduction selection
+  std::optional<blade::FanPlot> fan;
+};
+
 /// What one case produced.
 struct CaseOutcome {
-  bool converged = true;  ///< every analysis converged
+  bool converged = true;                 ///< every analysis converged
+  bool rotor_ran = false;                ///< trim and/or response ran (the fields below are set)
+  std::vector<BladeModesOutcome> modes;  ///< `modes` analysis, when asked for
   std::optional<trim::TrimResult> trim;
   rotor::RotorResponse response;  ///< at the trimmed (or given) controls
   rotor::OperatingPoint operating_point;
   double solidity = 0.0;  ///< σ of the rotor model (for C_T/σ)
 };
 
-/// Runs the analyses of `spec` (trim and/or response). Progress on `progress` (may be null).
+/// Runs the analyses of `spec` (trim, response, modes). Progress on `progress` (may be null).
 CaseOutcome run_case(const spec::CaseSpec& spec, std::ostream* progress);
 
 /// Fills results.json sections and CSV tables for an outcome.

@@ -23,8 +23,19 @@ double cubic_ds(double c, double a, double b, double d, double s) {
 }
 
 void check_section(const BeamSection& p) {
-  const double values[] = {p.length_m, p.mass_kg_m,   p.ei_flap_Nm2, p.ei_lag_Nm2, p.gj_Nm2,
-                           p.ea_N,     p.cg_offset_m, p.km1_m,       p.km2_m,      p.pitch_rad};
+  const double values[] = {p.length_m,
+                           p.mass_kg_m,
+                           p.ei_flap_Nm2,
+                           p.ei_lag_Nm2,
+                           p.gj_Nm2,
+                           p.ea_N,
+                           p.cg_offset_m,
+                           p.km1_m,
+                           p.km2_m,
+                           p.pitch_rad,
+                           p.tension_axis_offset_m,
+                           p.ac_offset_m,
+                           p.centrifugal_mass_kg_m};
   for (double x : values)
     if (!std::isfinite(x)) throw InputError({}, "finite beam section properties");
   if (!(p.length_m > 0.0)) throw InputError({}, "a beam element length > 0");
@@ -83,7 +94,7 @@ BeamShapeRows beam_shape_rows(double s, double l) {
 
 double beam_tension_inboard_N(const BeamSection& p, double r_in, double t_out, double omega) {
   const double r_out = r_in + p.length_m;
-  return t_out + 0.5 * p.mass_kg_m * omega * omega * (r_out * r_out - r_in * r_in);
+  return t_out + 0.5 * p.centrifugal_mass() * omega * omega * (r_out * r_out - r_in * r_in);
 }
 
 BeamElementMatrices beam_element_matrices(const BeamSection& p, double r_in, double t_out,
@@ -92,6 +103,8 @@ BeamElementMatrices beam_element_matrices(const BeamSection& p, double r_in, dou
   if (!std::isfinite(r_in) || r_in < 0.0 || !std::isfinite(t_out) || !std::isfinite(omega))
     throw InputError({}, "a finite element radius >= 0, outboard tension and rotor speed");
   const double l = p.length_m, m = p.mass_kg_m, w2 = omega * omega;
+  const double mc = p.centrifugal_mass();  // mass in the Ω² terms (= m unless overridden)
+  const double ea_off = p.tension_axis_offset_m;
   const double c = std::cos(p.pitch_rad), s = std::sin(p.pitch_rad);
   const double k1sq = p.km1_m * p.km1_m, k2sq = p.km2_m * p.km2_m, eg = p.cg_offset_m;
   const double r_out = r_in + l;
@@ -110,7 +123,7 @@ BeamElementMatrices beam_element_matrices(const BeamSection& p, double r_in, dou
     const double xi = q.nodes[g], dr = q.weights[g] * l;
     const double r = r_in + xi * l;
     // Centrifugal tension T(r) = ∫_r^R m Ω² ρ dρ (seed 002 notes §1.2, kinetic energy [R]).
-    const double tension = t_out + 0.5 * m * w2 * (r_out * r_out - r * r);
+    const double tension = t_out + 0.5 * mc * w2 * (r_out * r_out - r * r);
     const BeamShapeRows n = beam_shape_rows(xi, l);
     using Row = Eigen::Matrix<double, 1, kBeamElementDofs>;
     const Row vl = -n.v, dvl = -n.dv, ddvl = -n.ddv;  // lead-positive in-plane deflection
@@ -127,7 +140,9 @@ BeamElementMatrices beam_element_matrices(const BeamSection& p, double r_in, dou
         m * (k1sq + k2sq) * n.phi.transpose() * n.phi;
     mass += m * eg * (c * sym(n.w, n.phi) - s * sym(vl, n.phi));
     // Strain energy: EA u'², pitch-rotated bending, GJ φ'².
-    BeamElementMatrix stiff = p.ea_N * n.du.transpose() * n.du + ei_vv * ddvl.transpose() * ddvl +
+    // Axial strain at the tension axis ε_A = u' − e_A(cosθ v_lead'' + sinθ w'').
+    const Row eps_a = n.du - ea_off * (c * ddvl + s * n.ddw);
+    BeamElementMatrix stiff = p.ea_N * eps_a.transpose() * eps_a + ei_vv * ddvl.transpose() * ddvl +
                               ei_ww * n.ddw.transpose() * n.ddw + ei_vw * sym(ddvl, n.ddw) +
                               p.gj_Nm2 * n.dphi.transpose() * n.dphi;
     // Centrifugal potential −½Ω²∫ρ(x² + y²), linearised about the undeformed blade:
@@ -136,9 +151,9 @@ BeamElementMatrices beam_element_matrices(const BeamSection& p, double r_in, dou
     //  c.g.-offset terms mΩ²e_g[sinθ v_lead φ + u(cosθ v_lead' + sinθ w') + r φ(cosθ w' − sinθ
     //  v_lead')].
     stiff += tension * (dvl.transpose() * dvl + n.dw.transpose() * n.dw);
-    stiff -= m * w2 * (n.u.transpose() * n.u + vl.transpose() * vl);
-    stiff += m * w2 * (k2sq - k1sq) * (c * c - s * s) * n.phi.transpose() * n.phi;
-    stiff += m * w2 * eg *
+    stiff -= mc * w2 * (n.u.transpose() * n.u + vl.transpose() * vl);
+    stiff += mc * w2 * (k2sq - k1sq) * (c * c - s * s) * n.phi.transpose() * n.phi;
+    stiff += mc * w2 * eg *
              (s * sym(vl, n.phi) + c * sym(n.u, dvl) + s * sym(n.u, n.dw) +
               r * (c * sym(n.dw, n.phi) - s * sym(dvl, n.phi)));
     out.mass += dr * mass;

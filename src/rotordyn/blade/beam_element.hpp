@@ -25,6 +25,20 @@ struct BeamSection {
   double km1_m = 0.0;
   double km2_m = 0.0;
   double pitch_rad = 0.0;  ///< local pitch θ (pretwist + collective), leading edge up
+  /// e_A, tension (area) axis ahead of the elastic axis. Axial strain at the tension axis
+  /// u' − e_A(cosθ v_lead'' + sinθ w'') (Hodges–Dowell); EI_y, EI_z are then about it.
+  double tension_axis_offset_m = 0.0;
+  /// e_d, aerodynamic centre ahead of the elastic axis. Carried for the aerodynamic models;
+  /// it does not enter the structural matrices.
+  double ac_offset_m = 0.0;
+  /// Mass per length that generates the centrifugal (Ω²) terms, tension included. Negative
+  /// (default): mass_kg_m, the physically consistent model. A different value exists only to
+  /// reproduce seed 002's damaged-blade frequencies (section_modifiers.hpp,
+  /// CentrifugalMass::kUndamaged; docs/theory/beam-element.md).
+  double centrifugal_mass_kg_m = -1.0;
+  double centrifugal_mass() const {
+    return centrifugal_mass_kg_m < 0.0 ? mass_kg_m : centrifugal_mass_kg_m;
+  }
 };
 
 /// Element degrees of freedom, local order (end node 1, end node 2, interior nodes):
@@ -55,7 +69,8 @@ BeamShapeRows beam_shape_rows(double s, double length_m);
 BeamElementMatrices beam_element_matrices(const BeamSection& section, double r_inboard_m,
                                           double tension_outboard_N, double omega_rad_s);
 
-/// Centrifugal tension at the inboard end, T_in = T_out + m Ω² (r_out² − r_in²)/2.
+/// Centrifugal tension at the inboard end, T_in = T_out + m_cf Ω² (r_out² − r_in²)/2, with
+/// m_cf = section.centrifugal_mass().
 double beam_tension_inboard_N(const BeamSection& section, double r_inboard_m,
                               double tension_outboard_N, double omega_rad_s);
 

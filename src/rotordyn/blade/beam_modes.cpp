@@ -75,14 +75,29 @@ std::string to_string(BeamModeKind kind) {
   return "flap";
 }
 
-BeamSystem assemble_beam(const BeamBlade& blade, double omega_rad_s) {
+std::string to_string(BeamModeSymmetry symmetry) {
+  switch (symmetry) {
+    case BeamModeSymmetry::kSingleBlade:
+      return "single-blade";
+    case BeamModeSymmetry::kTeeter:
+      return "teeter";
+    case BeamModeSymmetry::kCollective:
+      return "collective";
+  }
+  return "single-blade";
+}
+
+BeamSystem assemble_beam(const BeamBlade& blade, double omega_rad_s, bool collective) {
   if (blade.elements.empty()) throw InputError({}, "a blade with at least one beam element");
   if (!std::isfinite(blade.root_radius_m) || blade.root_radius_m < 0.0)
     throw InputError({}, "a finite blade root radius >= 0");
   if (!std::isfinite(omega_rad_s)) throw InputError({}, "a finite rotor speed");
   const BeamRoot& root = blade.root;
-  for (double k : {root.flap_spring_Nm_rad, root.lag_spring_Nm_rad, root.pitch_spring_Nm_rad})
-    if (!std::isfinite(k) || k < 0.0) throw InputError({}, "finite root springs >= 0");
+  for (double k : {root.flap_spring_Nm_rad, root.lag_spring_Nm_rad, root.pitch_spring_Nm_rad,
+                   root.lag_damper_Nms_rad})
+    if (!std::isfinite(k) || k < 0.0) throw InputError({}, "finite root springs and damper >= 0");
+  if (!std::isfinite(root.pitch_flap_coupling))
+    throw InputError({}, "a finite pitch-flap coupling tan(delta3)");
   const int ne = static_cast<int>(blade.elements.size());
   const int n = beam_dof_count(ne);
   BeamSystem sys;
@@ -100,36 +115,166 @@ BeamSystem assemble_beam(const BeamBlade& blade, double omega_rad_s) {
     const BeamSection& sec = blade.elements[e];
     const BeamElementMatrices km = beam_element_matrices(sec, r_in[e], tension_N, omega_rad_s);
     const auto map = element_map(ne, e);
-    for (int a = 0; a < kBeamElementDofs; ++a)
-      for (int b = 0; b < kBeamElementDofs; ++b) {
+    for (int b = 0; b < kBeamElementDofs; ++b)
+      for (int a = 0; a < kBeamElementDofs; ++a) {
         sys.mass(map[a], map[b]) += km.mass(a, b);
         sys.stiffness(map[a], map[b]) += km.stiffness(a, b);
       }
     tension_N = beam_tension_inboard_N(sec, r_in[e], tension_N, omega_rad_s);
   }
+  const int iu = beam_node_dof(0, kDofU), iv = beam_node_dof(0, kDofV);
+  const int ivs = beam_node_dof(0, kDofVs), iw = beam_node_dof(0, kDofW);
+  const int iws = beam_node_dof(0, kDofWs), iphi = beam_node_dof(0, kDofPhi);
+  // Pitch link with δ3: ½ K_φ (φ + K_Pβ w')² (a rigid hub joint has w' = 0 and drops the term).
+  auto pitch_link = [&](bool flap_free) {
+    const double kp = root.pitch_spring_Nm_rad, c = flap_free ? root.pitch_flap_coupling : 0.0;
+    sys.stiffness(iphi, iphi) += kp;
+    sys.stiffness(iphi, iws) += kp * c;
+    sys.stiffness(iws, iphi) += kp * c;
+    sys.stiffness(iws, iws) += kp * c * c;
+  };
   std::vector<int> fixed;
-  if (root.type == BeamRootType::kHingeless) {
-    for (int d = 0; d < kBeamNodeDofs; ++d) fixed.push_back(beam_node_dof(0, BeamNodeDof(d)));
-  } else {
-    // Flap and lag hinges with springs, pitch bearing with a spring (seed 002 notes §1.2,
-    // articulated root [R]).
-    fixed = {beam_node_dof(0, kDofU), beam_node_dof(0, kDofV), beam_node_dof(0, kDofW)};
-    sys.stiffness(beam_node_dof(0, kDofWs), beam_node_dof(0, kDofWs)) += root.flap_spring_Nm_rad;
-    sys.stiffness(beam_node_dof(0, kDofVs), beam_node_dof(0, kDofVs)) += root.lag_spring_Nm_rad;
-    sys.stiffness(beam_node_dof(0, kDofPhi), beam_node_dof(0, kDofPhi)) += root.pitch_spring_Nm_rad;
+  switch (root.type) {
+    case BeamRootType::kHingeless:
+      for (int d = 0; d < kBeamNodeDofs; ++d) fixed.push_back(beam_node_dof(0, BeamNodeDof(d)));
+      break;
+    case BeamRootType::kArticulated:
+      // Flap and lag hinges with springs, pitch bearing with the pitch link (seed 002 notes
+      // §1.2, articulated root [R]).
+      fixed = {iu, iv, iw};
+      sys.stiffness(iws, iws) += root.flap_spring_Nm_rad;
+      sys.stiffness(ivs, ivs) += root.lag_spring_Nm_rad;
+      pitch_link(true);
+      break;
+    case BeamRootType::kTeetering:
+      if (collective) {
+        fixed = {iu, iv, ivs, iw, iws};
+        pitch_link(false);
+      } else {
+        // Hub rigid from the teeter hinge (r = 0) to the root: w(r0) = r0 w'(r0). Eliminated
+        // by the transformation q = T q_r (Tᵀ A T: fold the w row/column into w').
+        const double r0 = blade.root_radius_m;
+        for (Eigen::MatrixXd* a : {&sys.mass, &sys.stiffness}) {
+          a->col(iws) += r0 * a->col(iw);
+          a->row(iws) += r0 * a->row(iw);
+        }
+        fixed = {iu, iv, ivs, iw};
+        // The root tension T(r0) on the tilted rigid hub: restoring moment T(r0) r0 β (the
+        // foreshortening ½ T(r0) r0 β² of the hub segment 0..r0).
+        sys.stiffness(iws, iws) += root.flap_spring_Nm_rad + tension_N * r0;
+        pitch_link(true);
+      }
+      break;
   }
   for (int i = 0; i < n; ++i)
     if (std::find(fixed.begin(), fixed.end(), i) == fixed.end()) sys.free_dofs.push_back(i);
   return sys;
 }
 
-std::vector<BeamMode> beam_modes(const BeamBlade& blade, double omega_rad_s, int max_modes) {
-  const BeamSystem sys = assemble_beam(blade, omega_rad_s);
+namespace {
+
+// Solves (T − μI) z = b in place for a symmetric tridiagonal T (diagonal d, off-diagonal e) by
+// Gaussian elimination with partial pivoting (LAPACK dgttrf/dgttrs). Inverse-iteration use:
+// a (nearly) singular pivot is replaced by a tiny one.
+void tridiagonal_shifted_solve(const Eigen::VectorXd& d, const Eigen::VectorXd& e, double mu,
+                               double tiny, Eigen::VectorXd& b) {
+  const int n = static_cast<int>(d.size());
+  std::vector<double> dl(n > 1 ? n - 1 : 0), dd(n), du(n > 1 ? n - 1 : 0), du2(n > 2 ? n - 2 : 0);
+  std::vector<char> swapped(n > 1 ? n - 1 : 0, 0);
+  for (int i = 0; i < n; ++i) dd[i] = d(i) - mu;
+  for (int i = 0; i + 1 < n; ++i) dl[i] = du[i] = e(i);
+  for (int i = 0; i + 1 < n; ++i) {
+    if (std::abs(dd[i]) >= std::abs(dl[i])) {
+      if (dd[i] == 0.0) dd[i] = tiny;
+      const double fact = dl[i] / dd[i];
+      dl[i] = fact;
+      dd[i + 1] -= fact * du[i];
+    } else {
+      const double fact = dd[i] / dl[i];
+      dd[i] = dl[i];
+      dl[i] = fact;
+      const double temp = du[i];
+      du[i] = dd[i + 1];
+      dd[i + 1] = temp - fact * dd[i + 1];
+      if (i + 2 < n) {
+        du2[i] = du[i + 1];
+        du[i + 1] = -fact * du[i + 1];
+      }
+      swapped[i] = 1;
+    }
+  }
+  if (dd[n - 1] == 0.0) dd[n - 1] = tiny;
+  for (int i = 0; i + 1 < n; ++i) {
+    if (swapped[i]) std::swap(b(i), b(i + 1));
+    b(i + 1) -= dl[i] * b(i);
+  }
+  b(n - 1) /= dd[n - 1];
+  if (n > 1) b(n - 2) = (b(n - 2) - du[n - 2] * b(n - 1)) / dd[n - 2];
+  for (int i = n - 3; i >= 0; --i) b(i) = (b(i) - du[i] * b(i + 1) - du2[i] * b(i + 2)) / dd[i];
+}
+
+// The `count` largest eigenpairs of M x = μ B x (B = L Lᵀ positive definite) without the full
+// eigenvector matrix: C = L⁻¹ M L⁻ᵀ reduced to tridiagonal T = Qᵀ C Q, eigenvalues of T only,
+// eigenvectors of T by inverse iteration (re-orthogonalised within clusters, as LAPACK dstein),
+// x = L⁻ᵀ Q z. About 4× cheaper than all eigenvectors for a 180-DOF blade. Returns false
+// (caller falls back to the full solver) if an inverse iteration does not converge.
+bool largest_eigenpairs(const Eigen::MatrixXd& mf, const Eigen::LLT<Eigen::MatrixXd>& b_llt,
+                        int count, Eigen::VectorXd& mu, Eigen::MatrixXd& vectors) {
+  const int n = static_cast<int>(mf.rows());
+  Eigen::MatrixXd c = mf;
+  b_llt.matrixL().solveInPlace(c);  // L⁻¹ M
+  c.transposeInPlace();             // M L⁻ᵀ (M symmetric)
+  b_llt.matrixL().solveInPlace(c);  // L⁻¹ M L⁻ᵀ
+  const Eigen::Tridiagonalization<Eigen::MatrixXd> tri(c);
+  const Eigen::VectorXd d = tri.diagonal(), e = tri.subDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> values;
+  values.computeFromTridiagonal(d, e, Eigen::EigenvaluesOnly);
+  if (values.info() != Eigen::Success) return false;
+  const double norm_t =
+      std::max(values.eigenvalues().cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
+  const double tiny = std::numeric_limits<double>::epsilon() * norm_t;
+  mu.resize(count);
+  Eigen::MatrixXd z(n, count);
+  for (int j = 0; j < count; ++j) {
+    const double lambda = values.eigenvalues()(n - 1 - j);
+    mu(j) = lambda;
+    // Start vector: deterministic, different for each j (for repeated eigenvalues).
+    Eigen::VectorXd v(n);
+    for (int i = 0; i < n; ++i) v(i) = 1.0 + 0.5 * std::sin(1.0 + 0.7 * i + 1.3 * j * (i + 1));
+    const double shift = lambda + 10.0 * tiny;
+    bool converged = false;
+    for (int it = 0; it < 6 && !converged; ++it) {
+      tridiagonal_shifted_solve(d, e, shift, tiny, v);
+      // Orthogonalise against the vectors of the same cluster (|Δλ| ≤ 1e-3 ‖T‖).
+      for (int k = 0; k < j; ++k)
+        if (std::abs(mu(k) - lambda) <= 1e-3 * norm_t) v -= z.col(k).dot(v) * z.col(k);
+      v.normalize();
+      // Residual ‖T v − λ v‖.
+      double r2 = 0.0;
+      for (int i = 0; i < n; ++i) {
+        double tv = d(i) * v(i);
+        if (i > 0) tv += e(i - 1) * v(i - 1);
+        if (i + 1 < n) tv += e(i) * v(i + 1);
+        r2 += (tv - lambda * v(i)) * (tv - lambda * v(i));
+      }
+      converged = it > 0 && std::sqrt(r2) <= 1e-11 * norm_t;
+    }
+    if (!converged) return false;
+    z.col(j) = v;
+  }
+  vectors = tri.matrixQ() * z;            // eigenvectors of C
+  b_llt.matrixU().solveInPlace(vectors);  // x = L⁻ᵀ y
+  return true;
+}
+
+// Modes of one assembled system (see beam_modes).
+void solve_modes(const BeamBlade& blade, const BeamSystem& sys, double omega_rad_s, int count_max,
+                 BeamModeSymmetry symmetry, std::vector<BeamMode>& modes) {
   const int ne = static_cast<int>(blade.elements.size());
   const int nf = static_cast<int>(sys.free_dofs.size());
   Eigen::MatrixXd kf(nf, nf), mf(nf, nf);
-  for (int a = 0; a < nf; ++a)
-    for (int b = 0; b < nf; ++b) {
+  for (int b = 0; b < nf; ++b)
+    for (int a = 0; a < nf; ++a) {
       kf(a, b) = sys.stiffness(sys.free_dofs[a], sys.free_dofs[b]);
       mf(a, b) = sys.mass(sys.free_dofs[a], sys.free_dofs[b]);
     }
@@ -146,35 +291,48 @@ std::vector<BeamMode> beam_modes(const BeamBlade& blade, double omega_rad_s, int
                                 std::numeric_limits<double>::min());
   double sigma = omega_rad_s * omega_rad_s + 1e-10 * scale;
   Eigen::MatrixXd shifted;
+  Eigen::LLT<Eigen::MatrixXd> shifted_llt;
   bool positive = false;
   for (int attempt = 0; attempt < 60 && !positive; ++attempt) {
     if (attempt > 0) sigma *= 10.0;
     shifted = kf + sigma * mf;
-    positive = Eigen::LLT<Eigen::MatrixXd>(shifted).info() == Eigen::Success;
+    shifted_llt.compute(shifted);
+    positive = shifted_llt.info() == Eigen::Success;
   }
   if (!positive) throw ConvergenceError("beam eigenproblem: no shift makes K + σM definite");
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(
-      mf, shifted, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
-  if (solver.info() != Eigen::Success) throw ConvergenceError("beam eigenproblem did not converge");
+  const int count = count_max > 0 ? std::min(count_max, nf) : nf;
+  // μ_j (largest first) and their vectors: the partial solver when a few modes are wanted, the
+  // full one (all eigenvectors) otherwise or if the partial one does not converge.
+  Eigen::VectorXd mu;
+  Eigen::MatrixXd vectors;
+  if (!(count <= nf / 2 && largest_eigenpairs(mf, shifted_llt, count, mu, vectors))) {
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(
+        mf, shifted, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
+    if (solver.info() != Eigen::Success)
+      throw ConvergenceError("beam eigenproblem did not converge");
+    mu = solver.eigenvalues().reverse().head(count);
+    vectors = solver.eigenvectors().rowwise().reverse().leftCols(count);
+  }
   const std::vector<int> group = dof_groups(ne);
   const int tip = ne;
   const int tip_dof[4] = {beam_node_dof(tip, kDofW), beam_node_dof(tip, kDofV),
                           beam_node_dof(tip, kDofPhi), beam_node_dof(tip, kDofU)};
-  const int count = max_modes > 0 ? std::min(max_modes, nf) : nf;
-  std::vector<BeamMode> modes;
-  modes.reserve(count);
+  const bool teeter = symmetry == BeamModeSymmetry::kTeeter;
+  const int ivs = beam_node_dof(0, kDofVs);
+  const bool lag_free =
+      std::find(sys.free_dofs.begin(), sys.free_dofs.end(), ivs) != sys.free_dofs.end();
   for (int j = 0; j < count; ++j) {
     BeamMode mode;
-    const int col = nf - 1 - j;  // largest μ first
-    mode.eigenvalue_rad2_s2 = 1.0 / solver.eigenvalues()(col) - sigma;
+    mode.symmetry = symmetry;
+    mode.eigenvalue_rad2_s2 = 1.0 / mu(j) - sigma;
     mode.frequency_rad_s = std::sqrt(std::max(mode.eigenvalue_rad2_s2, 0.0));
     mode.frequency_Hz = mode.frequency_rad_s / (2.0 * std::numbers::pi);
     mode.frequency_per_rev =
         omega_rad_s != 0.0 ? mode.frequency_rad_s / std::abs(omega_rad_s) : 0.0;
     mode.shape = Eigen::VectorXd::Zero(sys.mass.rows());
-    const Eigen::VectorXd x = solver.eigenvectors().col(col);
-    const Eigen::VectorXd xm = x / std::sqrt(x.dot(mf * x));  // x^T M x = 1
-    for (int a = 0; a < nf; ++a) mode.shape(sys.free_dofs[a]) = xm(a);
+    const auto x = vectors.col(j);
+    const double norm = std::sqrt(x.dot(mf * x));  // x^T M x = 1
+    for (int a = 0; a < nf; ++a) mode.shape(sys.free_dofs[a]) = x(a) / norm;
     // Kinetic energy by field, diagonal blocks of M (couplings are not attributed).
     std::array<double, 4> energy{0.0, 0.0, 0.0, 0.0};
     for (int a : sys.free_dofs)
@@ -189,9 +347,37 @@ std::vector<BeamMode> beam_modes(const BeamBlade& blade, double omega_rad_s, int
     mode.axial_fraction = energy[3];
     const int k = static_cast<int>(std::max_element(energy.begin(), energy.end()) - energy.begin());
     mode.kind = static_cast<BeamModeKind>(k);
+    if (teeter) {  // the eliminated hub DOF w(r0) = r0 w'(r0)
+      mode.shape(beam_node_dof(0, kDofW)) =
+          blade.root_radius_m * mode.shape(beam_node_dof(0, kDofWs));
+    }
     if (mode.shape(tip_dof[k]) < 0.0) mode.shape = -mode.shape;
+    if (lag_free && mode.frequency_rad_s > 0.0) {
+      const double vs = mode.shape(ivs);
+      mode.lag_damper_damping_ratio =
+          blade.root.lag_damper_Nms_rad * vs * vs / (2.0 * mode.frequency_rad_s);
+    }
     modes.push_back(std::move(mode));
   }
+}
+
+}  // namespace
+
+std::vector<BeamMode> beam_modes(const BeamBlade& blade, double omega_rad_s, int max_modes) {
+  std::vector<BeamMode> modes;
+  if (blade.root.type != BeamRootType::kTeetering) {
+    solve_modes(blade, assemble_beam(blade, omega_rad_s), omega_rad_s, max_modes,
+                BeamModeSymmetry::kSingleBlade, modes);
+    return modes;
+  }
+  solve_modes(blade, assemble_beam(blade, omega_rad_s, false), omega_rad_s, max_modes,
+              BeamModeSymmetry::kTeeter, modes);
+  solve_modes(blade, assemble_beam(blade, omega_rad_s, true), omega_rad_s, max_modes,
+              BeamModeSymmetry::kCollective, modes);
+  std::stable_sort(modes.begin(), modes.end(), [](const BeamMode& a, const BeamMode& b) {
+    return a.eigenvalue_rad2_s2 < b.eigenvalue_rad2_s2;
+  });
+  if (max_modes > 0 && static_cast<int>(modes.size()) > max_modes) modes.resize(max_modes);
   return modes;
 }
 

@@ -13,15 +13,26 @@
 namespace rotordyn::blade {
 
 enum class BeamRootType {
-  kHingeless,   ///< cantilever: u, v, v', w, w', φ clamped at the root radius
-  kArticulated  ///< hinges at the root radius: u = v = w = 0; v', w', φ free with root springs
+  kHingeless,    ///< cantilever: u, v, v', w, w', φ clamped at the root radius
+  kArticulated,  ///< hinges at the root radius: u = v = w = 0; v', w', φ free with root springs
+  /// Two blades on a teeter hinge at the rotor centre, hub rigid out to the root radius:
+  /// teeter (antisymmetric) modes with w = r_root w', w' free with the flap (teeter) spring,
+  /// and collective (symmetric) modes with w, w' clamped; lag clamped in both; φ free with
+  /// the pitch spring.
+  kTeetering
 };
 
 struct BeamRoot {
   BeamRootType type = BeamRootType::kHingeless;
-  double flap_spring_Nm_rad = 0.0;   ///< K_β on w' at the root (articulated only)
+  double flap_spring_Nm_rad = 0.0;   ///< K_β on w' at the root (articulated, teeter spring)
   double lag_spring_Nm_rad = 0.0;    ///< K_ζ on v' at the root (articulated only)
-  double pitch_spring_Nm_rad = 0.0;  ///< K_φ on φ at the root (articulated only)
+  double pitch_spring_Nm_rad = 0.0;  ///< K_φ of the pitch link (articulated, teetering)
+  /// Pitch–flap coupling K_Pβ = tan δ3 (pitch down with flap up for δ3 > 0): the pitch link
+  /// stretches by φ + K_Pβ w' at the root, energy ½ K_φ (φ + K_Pβ w')².
+  double pitch_flap_coupling = 0.0;
+  /// Viscous lag damper on v' at the root. Not in the undamped eigenproblem; reported per
+  /// mode as the modal damping ratio c v'² / (2 ω) of the mass-normalised shape.
+  double lag_damper_Nms_rad = 0.0;
 };
 
 /// One blade: elements from root to tip, piecewise-constant properties.
@@ -46,11 +57,16 @@ struct BeamSystem {
   Eigen::MatrixXd stiffness;
   std::vector<int> free_dofs;
 };
-/// Throws InputError for an empty blade, a negative root radius or negative springs.
-BeamSystem assemble_beam(const BeamBlade& blade, double omega_rad_s);
+/// Throws InputError for an empty blade, a negative root radius or negative springs. For a
+/// teetering root this is the teeter (antisymmetric) system; `collective` selects the other.
+BeamSystem assemble_beam(const BeamBlade& blade, double omega_rad_s, bool collective = false);
 
 enum class BeamModeKind { kFlap, kLag, kTorsion, kAxial };
 std::string to_string(BeamModeKind kind);
+
+/// Teetering rotors only: which of the two blade-pair boundary conditions a mode belongs to.
+enum class BeamModeSymmetry { kSingleBlade, kTeeter, kCollective };
+std::string to_string(BeamModeSymmetry symmetry);
 
 struct BeamMode {
   double eigenvalue_rad2_s2 = 0.0;  ///< ω²; negative means a static divergence
@@ -60,6 +76,9 @@ struct BeamMode {
   /// Kinetic-energy fractions x_gᵀ M_gg x_g / Σ_g (groups: w,w' | v,v' | φ | u), sum 1.
   double flap_fraction = 0.0, lag_fraction = 0.0, torsion_fraction = 0.0, axial_fraction = 0.0;
   BeamModeKind kind = BeamModeKind::kFlap;  ///< largest fraction
+  BeamModeSymmetry symmetry = BeamModeSymmetry::kSingleBlade;
+  /// Damping ratio from the root lag damper, c v'(root)² / (2 ω) (0 without a damper or ω).
+  double lag_damper_damping_ratio = 0.0;
   /// All global DOFs (constrained ones 0), xᵀ M x = 1; sign: dominant field at the tip ≥ 0.
   Eigen::VectorXd shape;
 };

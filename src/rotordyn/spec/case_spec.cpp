@@ -107,7 +107,314 @@ airfoil::AirfoilPtr read_airfoil(const Section& s) {
 
 namespace {
 
-void read_rotor(const Section& s, const AtmosphereSpec& atm, rotor::RotorSpec& r) {
+// ---- rotor.structure: the elastic blade -------------------------------------------------
+
+// Reads dimensional (SI, units allowed) or seed 002 nondimensional numbers (× factor).
+struct StructureUnits {
+  bool nondimensional = false;
+  double R = 1.0, omega = 1.0, m0 = 1.0;
+  double length() const { return R; }
+  double mass() const { return m0; }
+  double bending() const { return m0 * omega * omega * R * R * R * R; }  // m0 Ω² R⁴
+  double axial() const { return m0 * omega * omega * R * R; }            // m0 Ω² R²
+  double spring() const { return m0 * omega * omega * R * R * R; }       // m0 Ω² R³
+  double damper() const { return m0 * omega * R * R * R; }               // m0 Ω R³
+
+  std::optional<double> get(const Section& s, std::string_view key, std::string_view si_unit,
+                            double factor, Range range) const {
+    if (!s.has(key)) return std::nullopt;
+    if (nondimensional) return s.number(key, range) * factor;
+    return s.quantity(key, si_unit, range);
+  }
+  double need(const Section& s, std::string_view key, std::string_view si_unit, double factor,
+              Range range) const {
+    if (!s.has(key)) {
+      s.fail(key, nondimensional
+                      ? fmt::format("'{}' (a nondimensional number, {})", key, hint(si_unit))
+                      : fmt::format("'{}' (a quantity in {} or with a unit)", key, si_unit));
+    }
+    return *get(s, key, si_unit, factor, range);
+  }
+  static std::string hint(std::string_view si_unit) {
+    if (si_unit == "kg/m") return "mass per length / m0";
+    if (si_unit == "N m^2") return "stiffness / (m0 Ω² R⁴)";
+    if (si_unit == "N") return "EA / (m0 Ω² R²)";
+    if (si_unit == "m") return "length / R";
+    if (si_unit == "m^2") return "length² / R²";
+    return "see docs/case-files.md";
+  }
+};
+
+// One chordwise offset: `key` (a length, positive toward the leading edge) or `key_chord`
+// (a fraction of the section chord).
+double read_offset(const Section& s, const StructureUnits& u, const std::string& key,
+                   std::optional<double> chord_m) {
+  const std::string kc = key + "_chord";
+  at_most_one(s, s.has(key), key, s.has(kc), kc);
+  if (s.has(kc)) {
+    if (!chord_m) s.fail(kc, "a 'chord' on this row for an offset given as a fraction of chord");
+    return s.number(kc, Range::closed(-1.0, 1.0)) * *chord_m;
+  }
+  return u.get(s, key, "m", u.length(), {}).value_or(0.0);
+}
+
+// A radius of gyration `key` (length) or `key_sq` (its square).
+double read_gyration(const Section& s, const StructureUnits& u, const std::string& key) {
+  const std::string ks = key + "_sq";
+  at_most_one(s, s.has(key), key, s.has(ks), ks);
+  if (s.has(ks))
+    return std::sqrt(*u.get(s, ks, "m^2", u.length() * u.length(), Range::non_negative()));
+  return u.get(s, key, "m", u.length(), Range::non_negative()).value_or(0.0);
+}
+
+// Section properties of one element or station row (length/r are read by the caller).
+blade::BeamSection read_section_row(const Section& s, const StructureUnits& u) {
+  blade::BeamSection b;
+  b.mass_kg_m = u.need(s, "mass", "kg/m", u.mass(), Range::positive());
+  b.ei_flap_Nm2 = u.need(s, "ei_flap", "N m^2", u.bending(), Range::positive());
+  b.ei_lag_Nm2 = u.need(s, "ei_lag", "N m^2", u.bending(), Range::positive());
+  b.gj_Nm2 = u.need(s, "gj", "N m^2", u.bending(), Range::positive());
+  b.ea_N = u.need(s, "ea", "N", u.axial(), Range::positive());
+  const std::optional<double> chord = u.get(s, "chord", "m", u.length(), Range::positive());
+  b.cg_offset_m = read_offset(s, u, "cg_offset", chord);
+  b.tension_axis_offset_m = read_offset(s, u, "tension_axis_offset", chord);
+  b.ac_offset_m = read_offset(s, u, "ac_offset", chord);
+  b.km1_m = read_gyration(s, u, "km1");
+  b.km2_m = read_gyration(s, u, "km2");
+  if (b.km2_m * b.km2_m < b.cg_offset_m * b.cg_offset_m) {
+    s.fail(s.has("km2_sq") ? "km2_sq" : "km2",
+           fmt::format("k_m2 >= |c.g. offset| (radii of gyration are about the elastic axis; "
+                       "here k_m2 = {:.6g} m < |e_g| = {:.6g} m; data about the c.g. need "
+                       "e_g² added to k_m2²)",
+                       b.km2_m, std::abs(b.cg_offset_m)));
+  }
+  if (b.km1_m * b.km1_m + b.km2_m * b.km2_m <= 0.0)
+    s.fail("km2", "a radius of gyration k_m1 or k_m2 > 0 (torsional inertia m k_m²)");
+  b.pitch_rad = s.angle("twist", Range::closed(-kPi / 2, kPi / 2), 0.0);
+  return b;
+}
+
+double lerp_section_value(double a, double b, double t) {
+  return a + (b - a) * t;
+}
+
+blade::BeamSection interpolate_sections(const blade::BeamSection& a, const blade::BeamSection& b,
+                                        double t) {
+  blade::BeamSection o = a;
+  o.mass_kg_m = lerp_section_value(a.mass_kg_m, b.mass_kg_m, t);
+  o.ei_flap_Nm2 = lerp_section_value(a.ei_flap_Nm2, b.ei_flap_Nm2, t);
+  o.ei_lag_Nm2 = lerp_section_value(a.ei_lag_Nm2, b.ei_lag_Nm2, t);
+  o.gj_Nm2 = lerp_section_value(a.gj_Nm2, b.gj_Nm2, t);
+  o.ea_N = lerp_section_value(a.ea_N, b.ea_N, t);
+  o.cg_offset_m = lerp_section_value(a.cg_offset_m, b.cg_offset_m, t);
+  o.tension_axis_offset_m = lerp_section_value(a.tension_axis_offset_m, b.tension_axis_offset_m, t);
+  o.ac_offset_m = lerp_section_value(a.ac_offset_m, b.ac_offset_m, t);
+  o.km1_m = lerp_section_value(a.km1_m, b.km1_m, t);
+  o.km2_m = lerp_section_value(a.km2_m, b.km2_m, t);
+  o.km2_m = std::max(o.km2_m, std::abs(o.cg_offset_m));  // k_m2 ≥ |e_g| holds at both ends
+  o.pitch_rad = lerp_section_value(a.pitch_rad, b.pitch_rad, t);
+  return o;
+}
+
+void read_structure_root(const Section& s, const StructureUnits& u, double R, blade::BeamBlade& b) {
+  const std::string type = s.choice("type", {"hingeless", "articulated", "teetering"});
+  b.root.type = type == "hingeless"     ? blade::BeamRootType::kHingeless
+                : type == "articulated" ? blade::BeamRootType::kArticulated
+                                        : blade::BeamRootType::kTeetering;
+  at_most_one(s, s.has("radius"), "radius", s.has("radius_r"), "radius_r");
+  b.root_radius_m = s.has("radius_r") ? s.number("radius_r", Range{0.0, 0.5, false, false}) * R
+                                      : u.get(s, "radius", "m", u.length(),
+                                              u.nondimensional ? Range::closed(0.0, 0.5)
+                                                               : Range::closed(0.0, 0.5 * R))
+                                            .value_or(0.0);
+  const bool articulated = b.root.type == blade::BeamRootType::kArticulated;
+  const bool hingeless = b.root.type == blade::BeamRootType::kHingeless;
+  auto only_if = [&](const char* key, bool allowed, const char* what) {
+    if (s.has(key) && !allowed)
+      s.fail(key, fmt::format("no '{}' on a {} root ({})", key, type, what));
+  };
+  only_if("flap_spring", !hingeless, "it acts on the flap hinge or teeter hinge");
+  only_if("lag_spring", articulated, "only an articulated root has a lag hinge");
+  only_if("lag_damper", articulated, "only an articulated root has a lag hinge");
+  only_if("pitch_spring", !hingeless, "a hingeless root is clamped in pitch");
+  only_if("pitch_flap_coupling", !hingeless, "it needs a flap hinge and a pitch link");
+  only_if("delta3", !hingeless, "it needs a flap hinge and a pitch link");
+  b.root.flap_spring_Nm_rad =
+      u.get(s, "flap_spring", "N m/rad", u.spring(), Range::non_negative()).value_or(0.0);
+  b.root.lag_spring_Nm_rad =
+      u.get(s, "lag_spring", "N m/rad", u.spring(), Range::non_negative()).value_or(0.0);
+  b.root.pitch_spring_Nm_rad =
+      u.get(s, "pitch_spring", "N m/rad", u.spring(), Range::non_negative()).value_or(0.0);
+  b.root.lag_damper_Nms_rad =
+      u.get(s, "lag_damper", "N m s/rad", u.damper(), Range::non_negative()).value_or(0.0);
+  at_most_one(s, s.has("pitch_flap_coupling"), "pitch_flap_coupling", has_angle(s, "delta3"),
+              "delta3");
+  if (has_angle(s, "delta3")) {
+    b.root.pitch_flap_coupling = std::tan(s.angle("delta3", Range::closed(-1.3, 1.3)));
+  } else {
+    b.root.pitch_flap_coupling = s.number("pitch_flap_coupling", Range::closed(-5.0, 5.0), 0.0);
+  }
+  if (!hingeless && b.root.pitch_spring_Nm_rad <= 0.0) {
+    s.fail("pitch_spring",
+           fmt::format("a pitch_spring > 0 on a {} root (the pitch bearing is otherwise free and "
+                       "the blade has a zero-frequency rigid pitch mode)",
+                       type));
+  }
+  s.finish();
+}
+
+void read_damage(const Section& st, int num_blades, double R, StructureSpec& spec) {
+  spec.modifiers.assign(num_blades, {});
+  for (const Section& d : st.section_list("damage")) {
+    const int k = d.integer("blade", 1, num_blades, 1);
+    blade::SpanModifier m;
+    m.r_start_m = d.number("r_start", Range::closed(0.0, 1.0)) * R;
+    m.r_end_m = d.number("r_end", Range::closed(0.0, 1.0), 1.0) * R;
+    if (!(m.r_end_m > m.r_start_m)) d.fail("r_end", "r_end > r_start (both r/R)");
+    if (m.r_start_m < spec.blade.root_radius_m - 1e-9 * R) {
+      d.fail("r_start",
+             fmt::format("r_start >= the blade root r/R = {:.6g}", spec.blade.root_radius_m / R));
+    }
+    const Section sc = d.section("scale", true);
+    const Range f = Range::non_negative();
+    m.scale.mass = sc.number("mass", Range::positive(), 1.0);
+    m.scale.ei_flap = sc.number("ei_flap", Range::positive(), 1.0);
+    m.scale.ei_lag = sc.number("ei_lag", Range::positive(), 1.0);
+    m.scale.gj = sc.number("gj", Range::positive(), 1.0);
+    m.scale.ea = sc.number("ea", Range::positive(), 1.0);
+    m.scale.cg_offset = sc.number("cg_offset", f, 1.0);
+    m.scale.tension_axis_offset = sc.number("tension_axis_offset", f, 1.0);
+    m.scale.ac_offset = sc.number("ac_offset", f, 1.0);
+    m.scale.km1 = sc.number("km1", f, 1.0);
+    m.scale.km2 = sc.number("km2", f, 1.0);
+    sc.finish();
+    m.centrifugal_mass =
+        d.choice("centrifugal_mass", {"modified", "undamaged"}, "modified") == "undamaged"
+            ? blade::CentrifugalMass::kUndamaged
+            : blade::CentrifugalMass::kModified;
+    spec.modifiers[k - 1].push_back(m);
+    d.finish();
+  }
+}
+
+void read_structure(const Section& s, const rotor::RotorSpec& r, StructureSpec& spec) {
+  spec.present = true;
+  const double R = r.radius_m;
+  StructureUnits u;
+  u.nondimensional = s.choice("units", {"si", "nondimensional"}, "si") == "nondimensional";
+  u.R = R;
+  u.omega = r.rotor_speed_rad_s;
+  spec.nondimensional = u.nondimensional;
+  if (u.nondimensional) {
+    u.m0 = s.quantity("reference_mass_per_length", "kg/m", Range::positive());
+    spec.reference_mass_kg_m = u.m0;
+  } else if (s.has("reference_mass_per_length")) {
+    s.fail("reference_mass_per_length",
+           "no reference mass with units: si (m0 scales nondimensional input only)");
+  }
+  blade::BeamBlade& b = spec.blade;
+  read_structure_root(s.section("root", true), u, R, b);
+  const double collective = s.angle("collective", Range::closed(-0.6, 0.8), 0.0);
+  at_most_one(s, s.has("elements"), "elements", s.has("stations"), "stations");
+  if (s.has("elements")) {
+    const bool tip_first =
+        s.choice("order", {"root-to-tip", "tip-to-root"}, "root-to-tip") == "tip-to-root";
+    double total = 0.0;
+    for (const Section& row : s.section_list("elements", true)) {
+      blade::BeamSection e = read_section_row(row, u);
+      e.length_m = u.need(row, "length", "m", u.length(), Range::positive());
+      total += e.length_m;
+      b.elements.push_back(e);
+      row.finish();
+    }
+    if (tip_first) std::reverse(b.elements.begin(), b.elements.end());
+    if (std::abs(b.root_radius_m + total - R) > 1e-6 * R) {
+      s.fail("elements",
+             fmt::format("element lengths that reach the tip: root at r/R = {:.6g} plus lengths "
+                         "{:.6g} R gives r/R = {:.6g}, not 1 (shorten or lengthen the root "
+                         "element when moving the hinge)",
+                         b.root_radius_m / R, total / R, (b.root_radius_m + total) / R));
+    }
+  } else if (s.has("stations")) {
+    std::vector<double> rs;
+    std::vector<blade::BeamSection> rows;
+    for (const Section& row : s.section_list("stations", true)) {
+      const double x = row.number("r", Range::closed(0.0, 1.0));
+      if (!rs.empty() && !(x > rs.back())) row.fail("r", "stations r/R increasing strictly");
+      rs.push_back(x);
+      rows.push_back(read_section_row(row, u));
+      row.finish();
+    }
+    const int n = s.integer("element_count", 1, 200, 10);
+    const double r0 = b.root_radius_m / R, dl = (1.0 - r0) / n;
+    for (int e = 0; e < n; ++e) {
+      // Properties at the element midpoint, linear between stations, constant beyond the ends.
+      const double x = r0 + (e + 0.5) * dl;
+      std::size_t j = 0;
+      while (j + 1 < rs.size() && rs[j + 1] < x) ++j;
+      blade::BeamSection sec;
+      if (rs.size() == 1 || x <= rs.front()) {
+        sec = rows.front();
+      } else if (x >= rs.back()) {
+        sec = rows.back();
+      } else {
+        sec = interpolate_sections(rows[j], rows[j + 1], (x - rs[j]) / (rs[j + 1] - rs[j]));
+      }
+      sec.length_m = dl * R;
+      b.elements.push_back(sec);
+    }
+  } else {
+    s.fail("elements",
+           "'elements' (list of {length, mass, ei_flap, ...}) or 'stations' "
+           "(list of {r, mass, ei_flap, ...}) describing the blade sections");
+  }
+  if (s.has("element_count") && !s.has("stations"))
+    s.fail("element_count", "element_count only with 'stations' (elements are listed)");
+  for (blade::BeamSection& e : b.elements) e.pitch_rad += collective;
+  read_damage(s, r.num_blades, R, spec);
+  s.finish();
+}
+
+void read_modes(const Section& s, ModesSpec& m) {
+  m.method = s.choice("method", {"finite_element"}, "finite_element");
+  m.count = s.integer("count", 1, 200, 10);
+  if (s.has("select")) {
+    const Section sel = s.section("select");
+    const bool by_type =
+        sel.has("flap") || sel.has("lag") || sel.has("torsion") || sel.has("axial");
+    const int forms = int(sel.has("count")) + int(sel.has("max_frequency_per_rev")) + int(by_type);
+    if (forms != 1) {
+      sel.fail("count",
+               "exactly one selection: 'count' (lowest n modes), 'max_frequency_per_rev', or "
+               "per type 'flap', 'lag', 'torsion', 'axial' (lowest n of each)");
+    }
+    if (sel.has("count")) {
+      m.selection = ModesSpec::Selection::kCount;
+      m.select_count = sel.integer("count", 1, m.count);
+    } else if (sel.has("max_frequency_per_rev")) {
+      m.selection = ModesSpec::Selection::kMaxFrequency;
+      m.select_max_per_rev = sel.number("max_frequency_per_rev", Range::positive());
+    } else {
+      m.selection = ModesSpec::Selection::kByType;
+      const char* names[4] = {"flap", "lag", "torsion", "axial"};
+      for (int k = 0; k < 4; ++k) m.select_by_type[k] = sel.integer(names[k], 0, m.count, 0);
+    }
+    sel.finish();
+  } else {
+    m.select_count = std::min(5, m.count);
+  }
+  m.shapes = s.boolean("shapes", true);
+  const Section fan = s.section("fan_plot");
+  m.fan_plot = fan.boolean("enabled", true);
+  m.fan_max_speed_ratio = fan.number("max_speed_ratio", Range{0.0, 3.0, true, false}, 1.2);
+  m.fan_speeds = fan.integer("speeds", 2, 1000, 25);
+  m.fan_per_rev_lines = fan.integer("per_rev_lines", 0, 100, 0);
+  fan.finish();
+  s.finish();
+}
+
+void read_rotor(const Section& s, const AtmosphereSpec& atm, rotor::RotorSpec& r,
+                StructureSpec& structure) {
   r.num_blades = s.integer("blades", 1, 12);
   r.radius_m = s.quantity("radius", "m", Range::positive());
   const double R = r.radius_m;
@@ -240,6 +547,7 @@ void read_rotor(const Section& s, const AtmosphereSpec& atm, rotor::RotorSpec& r
     s.fail("pitch_inertia",
            "a positive feathering inertia (kg m^2) for blade_model flap-lag-torsion");
   }
+  if (s.has("structure")) read_structure(s.section("structure"), r, structure);
   s.finish();
 }
 
@@ -356,10 +664,13 @@ void read_trim(const Section& s, const AtmosphereSpec& atm, const rotor::RotorSp
                TrimSpec& t) {
   const std::string type = s.choice("type", {"wind-tunnel", "free-flight"});
   t.kind = type == "wind-tunnel" ? TrimSpec::Kind::kWindTunnel : TrimSpec::Kind::kFreeFlight;
-  t.options.method =
-      s.choice("method", {"newton-broyden", "seed001-thrust-moment"}, "newton-broyden");
+  t.options.method = s.choice(
+      "method",
+      {"auto", "newton-broyden", "harmonic-balance", "autopilot", "seed001-thrust-moment"}, "auto");
   t.options.tolerance = s.number("tolerance", Range{0.0, 1e-2, true, false}, 1e-8);
   t.options.max_iterations = s.integer("max_iterations", 1, 1000, 50);
+  t.options.max_revolutions = s.integer("max_revolutions", 1, 100000, 200);
+  t.options.autopilot_gain = s.number("autopilot_gain", Range{0.0, 1.5, false, true}, 0.7);
   if (t.kind == TrimSpec::Kind::kWindTunnel) {
     const int n = int(s.has("CT")) + int(s.has("CT_over_sigma")) + int(s.has("thrust"));
     if (n != 1)
@@ -385,10 +696,10 @@ void read_trim(const Section& s, const AtmosphereSpec& atm, const rotor::RotorSp
     }
   } else {
     t.lateral = s.boolean("lateral", true);
-    if (t.options.method != "newton-broyden") {
+    if (t.options.method != "newton-broyden" && t.options.method != "auto") {
       s.fail("method",
-             "free-flight trim uses method 'newton-broyden' (the seed 001 "
-             "thrust-moment iteration is a wind-tunnel method)");
+             "free-flight trim uses method 'newton-broyden' or 'auto' (harmonic-balance, "
+             "autopilot and the seed 001 thrust-moment iteration are wind-tunnel methods)");
     }
   }
   if (s.has("initial")) {
@@ -422,6 +733,15 @@ void read_output(const Section& s, OutputSpec& o) {
 
 }  // namespace
 
+blade::BeamBlade StructureSpec::blade_for(int k) const {
+  if (!blade_modified(k)) return blade;
+  return blade::apply_modifiers(blade, modifiers[k]);
+}
+
+bool StructureSpec::blade_modified(int k) const {
+  return k >= 0 && k < static_cast<int>(modifiers.size()) && !modifiers[k].empty();
+}
+
 CaseSpec read_case(io::CaseFile& file) {
   const Section root = file.root();
   CaseSpec c;
@@ -430,8 +750,8 @@ CaseSpec read_case(io::CaseFile& file) {
   c.analyses = root.string_list("analysis");
   if (c.analyses.empty()) c.analyses = {root.has("trim") ? "trim" : "response"};
   for (const std::string& a : c.analyses) {
-    if (a != "trim" && a != "response") {
-      root.fail("analysis", fmt::format("analyses from [trim, response], got '{}'", a));
+    if (a != "trim" && a != "response" && a != "modes") {
+      root.fail("analysis", fmt::format("analyses from [trim, response, modes], got '{}'", a));
     }
   }
   const bool wants_trim =
@@ -441,7 +761,17 @@ CaseSpec read_case(io::CaseFile& file) {
   }
 
   c.atmosphere = read_atmosphere(root.section("atmosphere"));
-  read_rotor(root.section("rotor", true), c.atmosphere, c.rotor);
+  read_rotor(root.section("rotor", true), c.atmosphere, c.rotor, c.structure);
+  const bool wants_modes =
+      std::find(c.analyses.begin(), c.analyses.end(), "modes") != c.analyses.end();
+  if (wants_modes && !c.structure.present) {
+    root.section("rotor", true)
+        .fail("structure",
+              "a 'rotor.structure:' section (root, elements or stations) for analysis 'modes'");
+  }
+  if (root.has("modes") && !wants_modes)
+    root.fail("modes", "a 'modes:' section only with 'modes' in 'analysis:'");
+  read_modes(root.section("modes"), c.modes);
   read_aerodynamics(root.section("aerodynamics"), c.rotor.aero);
   read_inflow(root.section("inflow"), c.rotor);
   if (root.has("trim")) read_trim(root.section("trim"), c.atmosphere, c.rotor, c.trim);
@@ -460,6 +790,12 @@ CaseSpec read_case(io::CaseFile& file) {
   }
   if (!root.has("trim") || !root.section("trim").has("initial")) c.trim.initial = c.controls;
   read_response(root.section("response"), c.response);
+  if (c.trim.options.method == "harmonic-balance" &&
+      c.response.method != rotor::ResponseMethod::kHarmonicBalance)
+    root.section("trim").fail("method",
+                              "'harmonic-balance' trim with the harmonic-balance response method "
+                              "(response.method: harmonic-balance); with time integration use "
+                              "newton-broyden or auto");
   read_output(root.section("output"), c.output);
   root.finish();
   file.finish_all();  // sections present in the file that no reader opened

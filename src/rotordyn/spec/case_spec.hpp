@@ -3,6 +3,7 @@
 // keys and the physics types; io/ knows no physics and the physics modules know no YAML.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rotordyn/blade/beam_modes.hpp"
+#include "rotordyn/blade/section_modifiers.hpp"
 #include "rotordyn/io/case_reader.hpp"
 #include "rotordyn/rotor/rotor.hpp"
 #include "rotordyn/trim/trim.hpp"
@@ -65,11 +68,43 @@ struct OutputSpec {
   bool spanwise = true;     ///< spanwise distributions at 4 azimuths
 };
 
+/// `rotor.structure:` — the elastic blade (docs/case-files.md, "rotor.structure").
+struct StructureSpec {
+  bool present = false;
+  bool nondimensional = false;       ///< the file gave seed 002 style numbers
+  double reference_mass_kg_m = 0.0;  ///< m0 (nondimensional input only)
+  blade::BeamBlade blade;            ///< the undamaged blade, root to tip, SI
+  /// Modifiers per blade (index 0 = blade 1), from `damage:`; empty = identical blades.
+  std::vector<std::vector<blade::SpanModifier>> modifiers;
+  /// Blade k (0-based) with its modifiers applied.
+  blade::BeamBlade blade_for(int k) const;
+  bool blade_modified(int k) const;
+};
+
+/// `modes:` — options of the `modes` analysis.
+struct ModesSpec {
+  std::string method = "finite_element";
+  int count = 10;  ///< modes computed and reported per blade
+  /// Modal-reduction selection: the lowest `select_count` modes, or those below
+  /// `select_max_per_rev`, or the lowest n of each type (flap, lag, torsion, axial).
+  enum class Selection { kCount, kMaxFrequency, kByType };
+  Selection selection = Selection::kCount;
+  int select_count = 5;
+  double select_max_per_rev = 0.0;
+  std::array<int, 4> select_by_type{0, 0, 0, 0};  ///< flap, lag, torsion, axial
+  bool shapes = true;                             ///< mode-shape CSV files
+  bool fan_plot = true;
+  double fan_max_speed_ratio = 1.2;
+  int fan_speeds = 25;
+  /// Draw the 1..n/rev lines; 0: up to the highest mode at the top speed (at least N).
+  int fan_per_rev_lines = 0;
+};
+
 /// A whole case, validated and in SI.
 struct CaseSpec {
   std::string name;
   std::string description;
-  std::vector<std::string> analyses;  ///< `analysis:` — "trim" or "response"
+  std::vector<std::string> analyses;  ///< `analysis:` — "trim", "response", "modes"
   AtmosphereSpec atmosphere;
   rotor::RotorSpec rotor;
   FlightSpec flight;
@@ -78,6 +113,8 @@ struct CaseSpec {
   rotor::Controls controls;         ///< `controls:` (response at fixed controls; trim start)
   rotor::ResponseOptions response;  ///< `response:`
   OutputSpec output;
+  StructureSpec structure;    ///< rotor.structure (present = false without one)
+  ModesSpec modes;            ///< `modes:`
   nlohmann::json understood;  ///< the case as understood, SI (rotordyn check)
 };
 
