@@ -2,7 +2,9 @@
 // contract of INTERFACE.md / docs/results.md. Each test runs the real binary.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -233,4 +235,61 @@ TEST(Cli, NonPhysicalRequestsAreClearErrors) {
     EXPECT_NE(r.err.find(c.name), std::string::npos) << "names the file: " << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.name;
   }
+}
+
+// `analysis: [trim, stability]` end to end on examples/seed004/stability.yaml (issue 5: "the
+// seed 004 rotor trimmed and its Floquet exponents computed; --set flight.mu works, μ = 0
+// included, where the analysis agrees with the constant-coefficient result"). Hover: Hsu with
+// the seed's 52 steps and 4th-order series is within its own error (1.0e-3 per rev measured in
+// tests/periodic FloquetHsu; bound 3e-3) of the constant-coefficient eigenvalues, the accurate
+// integration within 1e-7; both near the classical −γ/16 ± i√(ν² − (γ/16)²) = −0.75 ± 0.805i
+// (γ = 12, ν = 1.1) to the 2 % that the seed 004 model's exact-angle aerodynamics and
+// inflow angle move it. Forward flight μ = 0.3: stable, two flap exponents, no constant part.
+TEST(Cli, StabilityAnalysisOfTheSeed004Rotor) {
+  for (const std::string method : {"hsu", "integrated"}) {
+    const fs::path out = scratch("stability-hover-" + method);
+    const RunResult r =
+        run("run examples/seed004/stability.yaml --quiet --set flight.mu=0 --set "
+            "stability.method=" +
+            method + " -o " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json st = results(out)["stability"];
+    ASSERT_TRUE(st["time_invariant"].get<bool>());
+    ASSERT_TRUE(st["stable"].get<bool>());
+    ASSERT_EQ(st["exponents"].size(), 2u);
+    ASSERT_EQ(st["constant_coefficient"].size(), 2u);
+    const double tol = method == "hsu" ? 3e-3 : 1e-7;
+    for (int k = 0; k < 2; ++k) {
+      const auto& f = st["exponents"][k];
+      double best = 1e9;  // nearest constant-coefficient eigenvalue
+      for (const auto& c : st["constant_coefficient"])
+        best = std::min(
+            best, std::hypot(f["real_per_rev"].get<double>() - c["real_per_rev"].get<double>(),
+                             f["imag_per_rev"].get<double>() - c["imag_per_rev"].get<double>()));
+      EXPECT_LT(best, tol) << method;
+      EXPECT_NEAR(f["real_per_rev"].get<double>(), -0.75, 0.015) << method;
+      EXPECT_NEAR(std::abs(f["imag_per_rev"].get<double>()), std::sqrt(1.21 - 0.5625), 0.016)
+          << method;
+      EXPECT_EQ(f["type"], "flap");
+    }
+  }
+  const fs::path out = scratch("stability-mu03");
+  const RunResult r = run("run examples/seed004/stability.yaml --quiet -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = results(out);
+  EXPECT_TRUE(j["trim"]["converged"].get<bool>());
+  EXPECT_FALSE(j["stability"]["time_invariant"].get<bool>());
+  EXPECT_FALSE(j["stability"].contains("constant_coefficient"));
+  EXPECT_TRUE(j["stability"]["stable"].get<bool>());
+  EXPECT_EQ(j["stability"]["steps"], 52);
+}
+
+// A `stability:` section without `stability` in `analysis:` is a clear error (exit 2).
+TEST(Cli, StabilitySectionNeedsTheAnalysis) {
+  const fs::path out = scratch("stability-bad");
+  const RunResult r = run(
+      "run examples/seed004/baseline.yaml --quiet --set stability.method=hsu -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("stability"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }

@@ -214,7 +214,8 @@ std::vector<BladeModesOutcome> run_modes(const spec::CaseSpec& s, std::ostream* 
 CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
   CaseOutcome out;
   if (has_analysis(s, "modes")) out.modes = run_modes(s, progress);
-  if (!has_analysis(s, "trim") && !has_analysis(s, "response")) return out;
+  if (!has_analysis(s, "trim") && !has_analysis(s, "response") && !has_analysis(s, "stability"))
+    return out;
   out.rotor_ran = true;
   const rotor::RotorModel model(s.rotor);
   rotor::Workspace workspace(model);
@@ -295,8 +296,42 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
   rotor::ResponseOptions full = s.response;
   out.response = rotor::solve_response(model, out.operating_point, controls, full, workspace);
   out.converged = out.converged && out.response.converged;
+  if (has_analysis(s, "stability")) {
+    // Floquet analysis of the blade about this periodic response (docs/theory/floquet.md).
+    if (progress) *progress << "rotordyn: stability (" << s.stability.method << ")...\n";
+    periodic::FloquetOptions fo;
+    if (s.stability.method == "hsu") {
+      fo.method = periodic::FloquetMethod::kHsu;
+      fo.hsu.steps = s.stability.steps;
+      fo.hsu.series_order = s.stability.series_order;
+    } else {
+      fo.variational.tolerance = s.stability.tolerance;
+    }
+    out.stability =
+        rotor::blade_stability(model, out.operating_point, controls, out.response, full, fo);
+    out.converged = out.converged && out.stability->floquet.converged;
+  }
   return out;
 }
+
+namespace {
+
+nlohmann::json stability_modes_json(const periodic::StabilityResult& r) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const periodic::FloquetMode& m : r.modes) {
+    list.push_back({{"real_per_rev", io::json_number(m.exponent.real())},
+                    {"imag_per_rev", io::json_number(m.exponent.imag())},
+                    {"frequency_per_rev", io::json_number(m.frequency)},
+                    {"damping_ratio", io::json_number(m.damping_ratio)},
+                    {"type", m.dominant_label},
+                    {"multiplier_real", io::json_number(m.multiplier.real())},
+                    {"multiplier_imag", io::json_number(m.multiplier.imag())},
+                    {"harmonic_shift", m.harmonic_shift}});
+  }
+  return list;
+}
+
+}  // namespace
 
 void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDirectory& dir) {
   nlohmann::json& j = dir.json();
@@ -305,6 +340,24 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
   if (!o.modes.empty()) record_modes(s, o, dir);
   if (!o.rotor_ran) return;
   const rotor::RotorResponse& r = o.response;
+  if (o.stability) {
+    const rotor::BladeStability& b = *o.stability;
+    nlohmann::json st;
+    st["method"] = s.stability.method;
+    st["frame"] = "rotating (blade 1; identical blades, fixed hub, inflow frozen)";
+    if (s.stability.method == "hsu") {
+      st["steps"] = s.stability.steps;
+      st["series_order"] = s.stability.series_order;
+    }
+    st["converged"] = b.floquet.converged;
+    st["error_estimate"] = io::json_number(b.floquet.error_estimate);
+    st["stable"] = b.floquet.stable;
+    st["max_real_per_rev"] = io::json_number(b.floquet.max_decay_rate);
+    st["time_invariant"] = b.time_invariant;
+    st["exponents"] = stability_modes_json(b.floquet);
+    if (b.constant) st["constant_coefficient"] = stability_modes_json(*b.constant);
+    j["stability"] = st;
+  }
 
   const rotor::Controls& c = o.trim ? o.trim->controls : s.controls;
   nlohmann::json controls_deg = {{"theta0", c.theta0_rad * kDeg},
@@ -581,6 +634,14 @@ void print_summary(const spec::CaseSpec& s, const CaseOutcome& o, std::ostream& 
   out << fmt::format(
       "  rotor       thrust {:.1f} N   CT {:.6f}   torque {:.1f} N m   power {:.1f} kW\n",
       r.thrust_N, r.CT, r.torque_Nm, r.power_W / 1000.0);
+  if (o.stability) {
+    const periodic::StabilityResult& f = o.stability->floquet;
+    out << fmt::format("  stability   {} ({}), exponents per rev (rotating frame):\n",
+                       f.stable ? "stable" : "UNSTABLE", s.stability.method);
+    for (const periodic::FloquetMode& m : f.modes)
+      out << fmt::format("    {:+.5f} {:+.5f}i   damping {:.4f}  {}\n", m.exponent.real(),
+                         m.exponent.imag(), m.damping_ratio, m.dominant_label);
+  }
   const int N = s.rotor.num_blades;
   out << fmt::format("  hub loads at {}/rev (hub frame; magnitude of cos/sin pair):\n", N);
   for (int k = 1; k <= 2; ++k) {

@@ -12,6 +12,7 @@
 #include "rotordyn/blade/modal_analysis.hpp"
 #include "rotordyn/io/results.hpp"
 #include "rotordyn/rotor/rotor.hpp"
+#include "rotordyn/rotor/stability.hpp"
 #include "rotordyn/spec/case_spec.hpp"
 #include "rotordyn/trim/trim.hpp"
 
@@ -35,7 +36,8 @@ struct CaseOutcome {
   std::optional<trim::TrimResult> trim;
   rotor::RotorResponse response;  ///< at the trimmed (or given) controls
   rotor::OperatingPoint operating_point;
-  double solidity = 0.0;  ///< σ of the rotor model (for C_T/σ)
+  double solidity = 0.0;                           ///< σ of the rotor model (for C_T/σ)
+  std::optional<rotor::BladeStability> stability;  ///< `stability` analysis, when asked for
 };
 
 /// Runs the analyses of `spec` (trim, response, modes). Progress on `progress` (may be null).

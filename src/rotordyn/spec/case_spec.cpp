@@ -742,6 +742,14 @@ bool StructureSpec::blade_modified(int k) const {
   return k >= 0 && k < static_cast<int>(modifiers.size()) && !modifiers[k].empty();
 }
 
+void read_stability(const Section& s, StabilitySpec& o) {
+  o.method = s.choice("method", {"integrated", "hsu"}, "integrated");
+  o.steps = s.integer("steps", 4, 100000, 52);
+  o.series_order = s.integer("series_order", 0, 20, 4);
+  o.tolerance = s.number("tolerance", Range{0.0, 1e-3, false, true}, 1e-10);
+  s.finish();
+}
+
 CaseSpec read_case(io::CaseFile& file) {
   const Section root = file.root();
   CaseSpec c;
@@ -750,8 +758,9 @@ CaseSpec read_case(io::CaseFile& file) {
   c.analyses = root.string_list("analysis");
   if (c.analyses.empty()) c.analyses = {root.has("trim") ? "trim" : "response"};
   for (const std::string& a : c.analyses) {
-    if (a != "trim" && a != "response" && a != "modes") {
-      root.fail("analysis", fmt::format("analyses from [trim, response, modes], got '{}'", a));
+    if (a != "trim" && a != "response" && a != "modes" && a != "stability") {
+      root.fail("analysis",
+                fmt::format("analyses from [trim, response, modes, stability], got '{}'", a));
     }
   }
   const bool wants_trim =
@@ -772,6 +781,11 @@ CaseSpec read_case(io::CaseFile& file) {
   if (root.has("modes") && !wants_modes)
     root.fail("modes", "a 'modes:' section only with 'modes' in 'analysis:'");
   read_modes(root.section("modes"), c.modes);
+  const bool wants_stability =
+      std::find(c.analyses.begin(), c.analyses.end(), "stability") != c.analyses.end();
+  if (root.has("stability") && !wants_stability)
+    root.fail("stability", "a 'stability:' section only with 'stability' in 'analysis:'");
+  read_stability(root.section("stability"), c.stability);
   read_aerodynamics(root.section("aerodynamics"), c.rotor.aero);
   read_inflow(root.section("inflow"), c.rotor);
   if (root.has("trim")) read_trim(root.section("trim"), c.atmosphere, c.rotor, c.trim);

@@ -100,11 +100,20 @@ struct ModesSpec {
   int fan_per_rev_lines = 0;
 };
 
+/// `stability:` — options of the `stability` analysis (Floquet analysis of the blade about the
+/// trimmed or given periodic response; docs/theory/floquet.md).
+struct StabilitySpec {
+  std::string method = "integrated";  ///< "integrated" (variational equations) or "hsu"
+  int steps = 52;                     ///< Hsu: azimuth steps per revolution (seed 004: 52)
+  int series_order = 4;               ///< Hsu: exp(AΔψ) series order (0: exact exponential)
+  double tolerance = 1e-10;           ///< integrated: error target on Φ(2π)
+};
+
 /// A whole case, validated and in SI.
 struct CaseSpec {
   std::string name;
   std::string description;
-  std::vector<std::string> analyses;  ///< `analysis:` — "trim", "response", "modes"
+  std::vector<std::string> analyses;  ///< `analysis:` — "trim", "response", "modes", "stability"
   AtmosphereSpec atmosphere;
   rotor::RotorSpec rotor;
   FlightSpec flight;
@@ -115,6 +124,7 @@ struct CaseSpec {
   OutputSpec output;
   StructureSpec structure;    ///< rotor.structure (present = false without one)
   ModesSpec modes;            ///< `modes:`
+  StabilitySpec stability;    ///< `stability:`
   nlohmann::json understood;  ///< the case as understood, SI (rotordyn check)
 };
 

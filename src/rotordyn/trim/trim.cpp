@@ -83,6 +83,17 @@ void start_from_approximation(const TrimOptions& o, const ResidualFunction& appr
   so.initial_jacobian = J;
 }
 
+/// A zero starting collective (the default when the case gives none) is replaced by the hover
+/// blade-element/momentum estimate θ.75 = 6 C_T/(σa) + (3/2) √(C_T/2) (Johnson, Helicopter
+/// Theory §2.4 with linear twist quoted at 0.75R): from θ0 = 0 the thrust, and with it the
+/// momentum inflow λ_i = √(C_T/2), sits at the non-differentiable point C_T = 0.
+void collective_guess(const TrimOptions& o, double CT, Eigen::VectorXd& x0) {
+  if (!o.approximation || x0[0] != 0.0 || !(CT > 0.0)) return;
+  const FirstHarmonicRotor& a = *o.approximation;
+  if (!(a.solidity > 0.0) || !(a.lift_slope > 0.0)) return;
+  x0[0] = 6.0 * CT / (a.solidity * a.lift_slope) + 1.5 * std::sqrt(0.5 * CT);
+}
+
 void check_options(const TrimOptions& o) {
   if (o.method != "newton-broyden" && o.method != "harmonic-balance" && o.method != "auto" &&
       o.method != "autopilot" && o.method != "seed001-thrust-moment") {
@@ -220,6 +231,7 @@ TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrim
   x0 << spec.initial.theta0_rad, spec.initial.theta1c_rad, spec.initial.theta1s_rad;
   const double cs = options.control_scale_rad;
   SolverOptions so = solver_options(options, {cs, cs, cs}, rscale);
+  collective_guess(options, ct_target, x0);
   if (options.approximation) {
     auto approx = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
       const rotor::RotorEvaluation e = evaluate_first_harmonic(
@@ -435,6 +447,10 @@ TrimResult trim_free_flight(const RotorEvaluator& evaluate, const FreeFlightTrim
   x0[3] = spec.initial_alpha_shaft_rad != 0.0 ? spec.initial_alpha_shaft_rad : std::atan(D / W);
   if (spec.lateral) x0[4] = 0.0;
   SolverOptions so = solver_options(options, xscale, rscale);
+  collective_guess(options,
+                   W / (spec.density_kg_m3 * std::numbers::pi * spec.radius_m * spec.radius_m *
+                        spec.tip_speed_m_s * spec.tip_speed_m_s),
+                   x0);
   if (options.approximation) {
     auto approx = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
       const rotor::OperatingPoint op = op_of(x);
