@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -292,4 +293,37 @@ TEST(Cli, StabilitySectionNeedsTheAnalysis) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("stability"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// examples/generic/trim-methods.yaml (issue 5, "one case solved by every trim method, with the
+// comparison table in results"): every method converges; the pairs that share a periodic
+// solver agree to 1e-6 deg (conventional/autopilot: RK4 marching; sequential/parallel
+// shooting; harmonic-balance/newton-broyden), all six within 1e-4 deg (the solvers' means
+// differ: Nψ azimuth samples vs every RK4 step for shooting); and the simultaneous methods need
+// at least 3× fewer revolution-equivalents than the conventional one (issue 5 goal).
+TEST(Cli, TrimMethodComparison) {
+  const fs::path out = scratch("trim-methods");
+  const RunResult r = run("run examples/generic/trim-methods.yaml --quiet -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json list = results(out)["trim_comparison"];
+  ASSERT_EQ(list.size(), 6u);
+  std::map<std::string, nlohmann::json> by;
+  for (const auto& m : list) {
+    EXPECT_TRUE(m["converged"].get<bool>()) << m["method"] << ": " << m["message"];
+    by[m["method"].get<std::string>()] = m;
+  }
+  auto th = [&](const std::string& m, const char* c) {
+    return by.at(m)["controls_deg"][c].get<double>();
+  };
+  for (const char* c : {"theta0", "theta1c", "theta1s"}) {
+    EXPECT_NEAR(th("conventional", c), th("autopilot", c), 1e-6) << c;
+    EXPECT_NEAR(th("sequential-shooting", c), th("parallel-shooting", c), 1e-6) << c;
+    EXPECT_NEAR(th("harmonic-balance", c), th("newton-broyden", c), 1e-6) << c;
+    for (const auto& m : list)
+      EXPECT_NEAR(m["controls_deg"][c].get<double>(), th("conventional", c), 1e-4);
+  }
+  const double conventional = by.at("conventional")["revolution_equivalents"].get<double>();
+  EXPECT_LT(3.0 * by.at("parallel-shooting")["revolution_equivalents"].get<double>(), conventional);
+  EXPECT_LT(3.0 * by.at("harmonic-balance")["revolution_equivalents"].get<double>(), conventional);
+  EXPECT_TRUE(fs::exists(out / "trim_methods.csv"));
 }

@@ -1,6 +1,7 @@
 #include "rotordyn/app/analysis.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -211,6 +212,43 @@ std::vector<BladeModesOutcome> run_modes(const spec::CaseSpec& s, std::ostream* 
 
 }  // namespace
 
+// One wind-tunnel trim method of `trim.compare` from the same start, in its own workspace
+// (docs/theory/trim.md, "Comparing trim methods"). Wall time by steady_clock: a report, not a
+// benchmark (bench/ has those).
+TrimComparison compare_trim_method(const std::string& name, const rotor::RotorModel& model,
+                                   const spec::CaseSpec& s, const trim::WindTunnelTrimSpec& w,
+                                   const trim::TrimOptions& base) {
+  rotor::ResponseOptions ro = s.response;
+  trim::TrimOptions o = base;
+  o.method = name;
+  if (name == "conventional" || name == "autopilot")
+    ro.method = rotor::ResponseMethod::kTimeIntegration;
+  else if (name == "sequential-shooting")
+    ro.method = rotor::ResponseMethod::kShooting;
+  else
+    ro.method = rotor::ResponseMethod::kHarmonicBalance;
+  if (name == "conventional" || name == "sequential-shooting") o.method = "newton-broyden";
+  rotor::Workspace ws(model);
+  const trim::RotorEvaluator ev = [&](const rotor::OperatingPoint& op, const rotor::Controls& c) {
+    return rotor::evaluate(model, op, c, ro, ws);
+  };
+  const trim::CoupledTrimSolver cp = [&](const rotor::OperatingPoint& op, const rotor::Controls& c0,
+                                         const rotor::CoupledTrimTargets& t) {
+    return rotor::solve_coupled_trim(model, op, c0, t, ro, ws);
+  };
+  TrimComparison c;
+  c.name = name;
+  const auto t0 = std::chrono::steady_clock::now();
+  c.result = trim::trim_wind_tunnel(ev, w, o, cp);
+  c.wall_time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  c.azimuth_evaluations = ws.azimuth_evaluations();
+  const int steps =
+      s.response.steps_per_rev > 0 ? s.response.steps_per_rev : 10 * s.rotor.aero.azimuth_steps;
+  c.revolution_equivalents = static_cast<double>(c.azimuth_evaluations) / (4.0 * steps);
+  return c;
+}
+
 CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
   CaseOutcome out;
   if (has_analysis(s, "modes")) out.modes = run_modes(s, progress);
@@ -262,10 +300,14 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
                                                   const rotor::CoupledTrimTargets& targets) {
         return rotor::solve_coupled_trim(model, op, c0, targets, fast, workspace);
       };
-      // (read_case refuses method harmonic-balance with a time-integration response.)
+      // (read_case refuses method harmonic-balance with a time-integration response; `auto`
+      // uses the coupled harmonic balance only with the harmonic-balance response.)
       const bool hb = s.response.method == rotor::ResponseMethod::kHarmonicBalance;
-      out.trim = trim::trim_wind_tunnel(evaluator, w, trim_options,
-                                        hb ? coupled : trim::CoupledTrimSolver{});
+      out.trim = trim::trim_wind_tunnel(
+          evaluator, w, trim_options,
+          hb || trim_options.method != "auto" ? coupled : trim::CoupledTrimSolver{});
+      for (const std::string& name : s.trim.compare)
+        out.trim_comparison.push_back(compare_trim_method(name, model, s, w, trim_options));
     } else {
       trim::FreeFlightTrimSpec f;
       f.helicopter = s.airframe.helicopter;
@@ -340,6 +382,40 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
   if (!o.modes.empty()) record_modes(s, o, dir);
   if (!o.rotor_ran) return;
   const rotor::RotorResponse& r = o.response;
+  if (!o.trim_comparison.empty()) {
+    nlohmann::json list = nlohmann::json::array();
+    // trim_methods.csv: a header with units as the other tables, the method name in column 1.
+    std::string csv =
+        "method [-],converged [-],iterations [-],rotor_evaluations [-],airload_sweeps [-],"
+        "revolution_equivalents [-],wall_time [ms],theta0 [deg],theta1c [deg],theta1s [deg],"
+        "residual_norm [-]\n";
+    for (const TrimComparison& c : o.trim_comparison) {
+      const trim::TrimResult& t = c.result;
+      const double sweeps = static_cast<double>(c.azimuth_evaluations) / s.rotor.aero.azimuth_steps;
+      list.push_back({{"method", c.name},
+                      {"solver", t.method},
+                      {"converged", t.converged},
+                      {"iterations", t.iterations},
+                      {"rotor_evaluations", t.evaluations},
+                      {"trim_revolutions", t.revolutions},
+                      {"airload_sweeps", io::json_number(sweeps)},
+                      {"revolution_equivalents", io::json_number(c.revolution_equivalents)},
+                      {"wall_time_ms", io::json_number(c.wall_time_ms)},
+                      {"residual_norm", io::json_number(t.residual_norm)},
+                      {"controls_deg",
+                       {{"theta0", t.controls.theta0_rad * kDeg},
+                        {"theta1c", t.controls.theta1c_rad * kDeg},
+                        {"theta1s", t.controls.theta1s_rad * kDeg}}},
+                      {"message", t.message}});
+      csv += fmt::format("{},{},{},{},{:.1f},{:.2f},{:.3f},{:.9f},{:.9f},{:.9f},{:.3e}\n", c.name,
+                         t.converged ? 1 : 0, t.iterations, t.evaluations, sweeps,
+                         c.revolution_equivalents, c.wall_time_ms, t.controls.theta0_rad * kDeg,
+                         t.controls.theta1c_rad * kDeg, t.controls.theta1s_rad * kDeg,
+                         t.residual_norm);
+    }
+    j["trim_comparison"] = list;
+    dir.add_file("trim_methods.csv", csv);
+  }
   if (o.stability) {
     const rotor::BladeStability& b = *o.stability;
     nlohmann::json st;

@@ -29,6 +29,15 @@ struct BladeModesOutcome {
 };
 
 /// What one case produced.
+/// One method of `trim.compare` (docs/theory/trim.md, "Comparing trim methods").
+struct TrimComparison {
+  std::string name;  ///< as in the case file (conventional, sequential-shooting, ...)
+  trim::TrimResult result;
+  long azimuth_evaluations = 0;         ///< blade-equation evaluations at one azimuth
+  double revolution_equivalents = 0.0;  ///< azimuth evaluations / (4 RK4 stages × steps/rev)
+  double wall_time_ms = 0.0;
+};
+
 struct CaseOutcome {
   bool converged = true;                 ///< every analysis converged
   bool rotor_ran = false;                ///< trim and/or response ran (the fields below are set)
@@ -38,6 +47,7 @@ struct CaseOutcome {
   rotor::OperatingPoint operating_point;
   double solidity = 0.0;                           ///< σ of the rotor model (for C_T/σ)
   std::optional<rotor::BladeStability> stability;  ///< `stability` analysis, when asked for
+  std::vector<TrimComparison> trim_comparison;     ///< `trim.compare`, in its order
 };
 
 /// Runs the analyses of `spec` (trim, response, modes). Progress on `progress` (may be null).

@@ -718,7 +718,7 @@ namespace {
 void check_read(const CaseFile::Impl& impl, const CaseNode& node, const std::string& path) {
   for (const auto& e : node.map) {
     const std::string p = child_path(path, e.key);
-    if (!e.read) {
+    if (!e.read && e.value->kind != CaseNode::Kind::kNull) {
       const auto sit = impl.sections.find(path);
       const auto hint =
           sit == impl.sections.end() ? std::nullopt : closest_match(e.key, sit->second.asked);
@@ -1197,7 +1197,9 @@ void Section::finish() const {
   auto& st = file_->impl().state(path_);
   if (!st.node) return;
   for (const auto& e : st.node->map) {
-    if (e.read) continue;
+    // A key with no value removes a value (usually an inherited one): it is absent, not
+    // unknown (docs/case-files.md, "Removing an inherited value").
+    if (e.read || e.value->kind == CaseNode::Kind::kNull) continue;
     const auto hint = closest_match(e.key, st.asked);
     std::string detail;
     if (hint) {

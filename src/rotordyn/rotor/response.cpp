@@ -9,6 +9,7 @@
 
 #include "rotordyn/core/error.hpp"
 #include "rotordyn/inflow/inflow.hpp"
+#include "rotordyn/periodic/shooting.hpp"
 #include "rotordyn/periodic/solvers.hpp"
 #include "rotordyn/rotor/blade_element.hpp"
 #include "rotordyn/rotor/rotor.hpp"
@@ -544,6 +545,48 @@ Solved march_at(const RotorModel& model, const OperatingPoint& op, const Control
   return out;
 }
 
+// Shooting (parallel shooting of the blade with its constraint parameters) on `sys`; the result
+// is kept at the Nψ azimuths, the means from the RK4 samples (docs/theory/shooting.md).
+Solved shoot(const RotorModel& model, const CoupledBlade& sys, const ResponseOptions& opt,
+             const Eigen::VectorXd& x0, const Eigen::VectorXd& p0, int max_iterations,
+             Eigen::VectorXd& p_out, periodic::ParallelShootingResult* details) {
+  const int M = model.azimuth_steps();
+  const int n2 = model.state_dimension();
+  periodic::ShootingOptions so;
+  so.steps_per_period = opt.steps_per_rev > 0 ? opt.steps_per_rev : 10 * M;
+  if (so.steps_per_period % M != 0)
+    throw InputError({{}, 0, 0, "analysis.steps_per_rev"},
+                     "RK4 steps per revolution that are a multiple of the azimuth steps (" +
+                         std::to_string(M) + ")");
+  so.tolerance = opt.tolerance;
+  so.max_iterations = max_iterations;
+  so.harmonics = opt.harmonics > 0 ? opt.harmonics : (M - 1) / 2;
+  const periodic::ParallelShootingResult ps = periodic::solve_parallel_shooting(sys, so, x0, p0);
+  const periodic::PeriodicSolution& full = ps.solution.periodic;
+  const int stride = so.steps_per_period / M;
+  Solved out;
+  out.sol.converged = full.converged;
+  out.sol.iterations = ps.iterations;
+  out.sol.residual_norm = full.residual_norm;
+  out.sol.residual_history = ps.residual_history;
+  out.sol.series = periodic::fourier_from_samples(full.states, so.harmonics);
+  out.sol.states.resize(n2, M);
+  out.sol.derivatives.resize(n2, M);
+  out.sol.psi_rad.resize(static_cast<std::size_t>(M));
+  for (int j = 0; j < M; ++j) {
+    out.sol.states.col(j) = full.states.col(j * stride);
+    out.sol.derivatives.col(j) = full.derivatives.col(j * stride);
+    out.sol.psi_rad[static_cast<std::size_t>(j)] = kTwoPi * j / M;
+  }
+  const double N = model.num_blades();
+  const Eigen::VectorXd& yb = ps.solution.output_means;
+  out.hub_mean = {N * yb(0), N * yb(1), N * yb(2), N * yb(3), N * yb(4), N * yb(5)};
+  out.lift_mean_N = yb(6);
+  p_out = ps.solution.parameters;
+  if (details) *details = ps;
+  return out;
+}
+
 HubLoads mirror(const HubLoads& h, bool cw) {
   if (!cw) return h;
   return {h.Fx_N, -h.Fy_N, h.Fz_N, -h.Mx_Nm, h.My_Nm, -h.Mz_Nm};
@@ -814,6 +857,19 @@ RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Con
       const AeroContext ctx = sys.context(p0.size() > 0 ? cs.parameters : Eigen::VectorXd());
       fill_details(model, ctx, s);
     }
+  } else if (opt.method == ResponseMethod::kShooting) {
+    // Blade initial conditions and inflow in one Newton iteration (parallel shooting).
+    const CoupledBlade sys(model, base, rhoA_VR2, &w.azimuth_evaluations);
+    Eigen::VectorXd p0(sys.parameter_dimension()), p;
+    if (p0.size() > 0) p0(0) = lam_i;
+    s = shoot(model, sys, opt, seed.value(0.0), p0, opt.max_iterations, p, nullptr);
+    newton = s.sol.iterations;
+    if (p.size() > 0) {
+      lam_i = p(0);
+      inflow_it = s.sol.iterations;
+      inflow_ok = s.sol.converged;
+    }
+    if (full) fill_details(model, sys.context(p), s);
   } else {
     double lam_prev = 0.0, g_prev = 0.0;
     bool have_prev = false;
@@ -849,7 +905,7 @@ RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Con
 
   const bool converged = s.sol.converged && inflow_ok;
   RotorResponse r = finish_response(model, op, c, opt, fl, rhoA_VR2, s, lam_i, converged, full);
-  r.newton_iterations = opt.method == ResponseMethod::kHarmonicBalance ? newton : 0;
+  r.newton_iterations = opt.method != ResponseMethod::kTimeIntegration ? newton : 0;
   r.revolutions = opt.method == ResponseMethod::kTimeIntegration ? s.sol.iterations : 0;
   r.inflow_iterations = inflow_it;
   if (r.converged) {
@@ -1033,6 +1089,76 @@ CoupledTrimOutcome autopilot_trim(const RotorModel& model, const OperatingPoint&
   return out;
 }
 
+// Parallel-shooting trim (docs/theory/trim.md; seed 000C §C.4, Fig. 3): unknowns [x(0); λ_i;
+// θ0; θ1c; θ1s], residuals [x(2π) − x(0); inflow; trim rows], Newton with forward-difference
+// columns, one revolution per unknown.
+CoupledTrimOutcome parallel_shooting_trim(const RotorModel& model, const OperatingPoint& op,
+                                          const Controls& initial,
+                                          const CoupledTrimTargets& targets,
+                                          const ResponseOptions& opt, Workspace& ws) {
+  Workspace::Impl& w = ws.impl();
+  const RotorSpec& sp = model.spec();
+  const Flow fl = flow_of(model, op);
+  const double rhoA_VR2 =
+      op.density_kg_m3 * model.disk_area_m2() * model.tip_speed_m_s() * model.tip_speed_m_s();
+  const int M = model.azimuth_steps();
+  const int H = opt.harmonics > 0 ? opt.harmonics : (M - 1) / 2;
+  inflow::MomentumOptions mo;
+  mo.kappa = sp.induced_power_factor;
+  double lam_i = sp.inflow_model == InflowModel::kPrescribed
+                     ? sp.prescribed_lambda_i
+                     : estimate_lambda_i(model, initial, fl, mo);
+  AeroContext base;
+  base.mu = fl.mu;
+  base.lambda_c = fl.lambda_c;
+  base.lambda_i0 = lam_i;
+  base.density = op.density_kg_m3;
+  base.sound_speed = op.speed_of_sound_m_s;
+  base.controls = initial;
+  base.hub = &opt.hub_motion;
+  const long before = w.azimuth_evaluations;
+  const CoupledBlade sys(model, base, rhoA_VR2, &w.azimuth_evaluations, &targets,
+                         opt.tolerance / targets.tolerance);
+  const int mi = sys.inflow_parameters();
+  Eigen::VectorXd p0(mi + 3), p;
+  if (mi > 0) p0(0) = lam_i;
+  p0.tail(3) << initial.theta0_rad, initial.theta1c_rad, initial.theta1s_rad;
+  const Eigen::VectorXd x0 =
+      closed_form_seed(model, op, initial, fl.mu, fl.lambda_c + lam_i, H).value(0.0);
+  periodic::ParallelShootingResult ps;
+  Solved s = shoot(model, sys, opt, x0, p0, targets.max_iterations, p, &ps);
+  CoupledTrimOutcome out;
+  out.iterations = ps.iterations;
+  out.revolutions = ps.revolutions;
+  for (std::size_t k = 0; k < ps.residual_history.size(); ++k)
+    out.history.push_back(
+        {k == ps.residual_history.size() - 1 ? Controls{p(mi), p(mi + 1), p(mi + 2)} : Controls{},
+         ps.residual_history[k]});
+  const bool finite = p.allFinite() && std::abs(p(mi)) < 1.0 && std::abs(p(mi + 1)) < 1.0 &&
+                      std::abs(p(mi + 2)) < 1.0;
+  out.controls = finite ? Controls{p(mi), p(mi + 1), p(mi + 2)} : initial;
+  if (finite) {
+    if (mi > 0) lam_i = p(0);
+    const RotorResponse r = finish_response(model, op, out.controls, opt, fl, rhoA_VR2, s, lam_i,
+                                            s.sol.converged, false);
+    out.evaluation = r.evaluation();
+    out.converged = s.sol.converged;
+  } else {
+    ws.reset();
+    ResponseOptions plain = opt;
+    plain.method = ResponseMethod::kShooting;
+    out.evaluation = solve(model, op, out.controls, plain, ws, false).evaluation();
+  }
+  targets.residual(out.evaluation, out.residuals.data());
+  if (!out.converged)
+    out.message = "the parallel-shooting trim did not converge in " +
+                  std::to_string(ps.iterations) + " Newton iterations (residual " +
+                  std::to_string(s.sol.residual_norm) + ")";
+  out.azimuth_evaluations = w.azimuth_evaluations - before;
+  w.warm_valid = false;
+  return out;
+}
+
 }  // namespace
 
 CoupledTrimOutcome solve_coupled_trim(const RotorModel& model, const OperatingPoint& op,
@@ -1044,6 +1170,8 @@ CoupledTrimOutcome solve_coupled_trim(const RotorModel& model, const OperatingPo
   check_controls(initial);
   if (targets.method == CoupledTrimMethod::kAutopilot)
     return autopilot_trim(model, op, initial, targets, opt, ws);
+  if (targets.method == CoupledTrimMethod::kParallelShooting)
+    return parallel_shooting_trim(model, op, initial, targets, opt, ws);
   if (opt.method != ResponseMethod::kHarmonicBalance)
     throw InputError({{}, 0, 0, "response.method"},
                      "harmonic_balance for the harmonic-balance trim method");

@@ -197,7 +197,9 @@ struct HubMotion {
   std::vector<Harmonic> z_m;
 };
 
-enum class ResponseMethod { kHarmonicBalance, kTimeIntegration };
+/// kShooting: periodic shooting with the inflow as a parameter (parallel shooting of the
+/// blade and λ_i, seed 000C §C.4; RK4 with steps_per_rev steps; docs/theory/shooting.md).
+enum class ResponseMethod { kHarmonicBalance, kTimeIntegration, kShooting };
 
 /// How solve_response / evaluate compute the periodic response.
 struct ResponseOptions {

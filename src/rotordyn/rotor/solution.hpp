@@ -62,7 +62,8 @@ struct RotorEvaluation {
 /// motion and the inflow. The trim converges when every |r_k| / scale_k ≤ tolerance.
 enum class CoupledTrimMethod {
   kHarmonicBalance,  ///< controls, inflow and harmonics in one Newton iteration
-  kAutopilot  ///< time integration, controls updated every revolution by −G K⁻¹ r (seed 000)
+  kAutopilot,  ///< time integration, controls updated every revolution by −G K⁻¹ r (seed 000)
+  kParallelShooting  ///< initial conditions, inflow and controls in one Newton (seed 000C)
 };
 
 struct CoupledTrimTargets {

@@ -664,12 +664,24 @@ void read_trim(const Section& s, const AtmosphereSpec& atm, const rotor::RotorSp
                TrimSpec& t) {
   const std::string type = s.choice("type", {"wind-tunnel", "free-flight"});
   t.kind = type == "wind-tunnel" ? TrimSpec::Kind::kWindTunnel : TrimSpec::Kind::kFreeFlight;
-  t.options.method = s.choice(
-      "method",
-      {"auto", "newton-broyden", "harmonic-balance", "autopilot", "seed001-thrust-moment"}, "auto");
+  t.options.method = s.choice("method",
+                              {"auto", "newton-broyden", "harmonic-balance", "parallel-shooting",
+                               "autopilot", "seed001-thrust-moment"},
+                              "auto");
   t.options.tolerance = s.number("tolerance", Range{0.0, 1e-2, true, false}, 1e-8);
   t.options.max_iterations = s.integer("max_iterations", 1, 1000, 50);
   t.options.max_revolutions = s.integer("max_revolutions", 1, 100000, 200);
+  t.compare = s.string_list("compare");
+  for (const std::string& m : t.compare) {
+    static const std::vector<std::string> known = {"conventional",      "sequential-shooting",
+                                                   "parallel-shooting", "harmonic-balance",
+                                                   "autopilot",         "newton-broyden"};
+    if (std::find(known.begin(), known.end(), m) == known.end())
+      s.fail("compare", fmt::format("trim methods from [conventional, sequential-shooting, "
+                                    "parallel-shooting, harmonic-balance, autopilot, "
+                                    "newton-broyden], got '{}'",
+                                    m));
+  }
   t.options.autopilot_gain = s.number("autopilot_gain", Range{0.0, 1.5, false, true}, 0.7);
   if (t.kind == TrimSpec::Kind::kWindTunnel) {
     const int n = int(s.has("CT")) + int(s.has("CT_over_sigma")) + int(s.has("thrust"));
@@ -695,11 +707,14 @@ void read_trim(const Section& s, const AtmosphereSpec& atm, const rotor::RotorSp
       t.roll_moment_Nm = s.quantity("roll_moment", "N m", {}, 0.0);
     }
   } else {
+    if (!t.compare.empty())
+      s.fail("compare", "'compare' with wind-tunnel trim (the methods it compares trim a rotor)");
     t.lateral = s.boolean("lateral", true);
     if (t.options.method != "newton-broyden" && t.options.method != "auto") {
       s.fail("method",
              "free-flight trim uses method 'newton-broyden' or 'auto' (harmonic-balance, "
-             "autopilot and the seed 001 thrust-moment iteration are wind-tunnel methods)");
+             "parallel-shooting, autopilot and the seed 001 thrust-moment iteration are "
+             "wind-tunnel methods)");
     }
   }
   if (s.has("initial")) {
@@ -713,9 +728,10 @@ void read_trim(const Section& s, const AtmosphereSpec& atm, const rotor::RotorSp
 
 void read_response(const Section& s, rotor::ResponseOptions& o) {
   const std::string m =
-      s.choice("method", {"harmonic-balance", "time-integration"}, "harmonic-balance");
-  o.method = m == "harmonic-balance" ? rotor::ResponseMethod::kHarmonicBalance
-                                     : rotor::ResponseMethod::kTimeIntegration;
+      s.choice("method", {"harmonic-balance", "time-integration", "shooting"}, "harmonic-balance");
+  o.method = m == "harmonic-balance"   ? rotor::ResponseMethod::kHarmonicBalance
+             : m == "time-integration" ? rotor::ResponseMethod::kTimeIntegration
+                                       : rotor::ResponseMethod::kShooting;
   o.harmonics = s.integer("harmonics", 0, 64, 0);
   o.tolerance = s.number("tolerance", Range{0.0, 1e-3, true, false}, 1e-10);
   o.max_iterations = s.integer("max_iterations", 1, 500, 40);

@@ -59,6 +59,10 @@ struct TrimSpec {
   trim::TrimOptions options;
   rotor::Controls initial;
   std::optional<double> initial_alpha_shaft_rad;
+  /// `compare:` — wind-tunnel trim methods to run side by side from the same start (issue 5
+  /// study): conventional, sequential-shooting, parallel-shooting, harmonic-balance, autopilot,
+  /// newton-broyden (docs/theory/trim.md, "Comparing trim methods").
+  std::vector<std::string> compare;
 };
 
 /// `output:` — which files to write besides results.json.

@@ -96,7 +96,8 @@ void collective_guess(const TrimOptions& o, double CT, Eigen::VectorXd& x0) {
 
 void check_options(const TrimOptions& o) {
   if (o.method != "newton-broyden" && o.method != "harmonic-balance" && o.method != "auto" &&
-      o.method != "autopilot" && o.method != "seed001-thrust-moment") {
+      o.method != "autopilot" && o.method != "parallel-shooting" &&
+      o.method != "seed001-thrust-moment") {
     bad(
         fmt::format("unknown trim method '{}' (expected auto, newton-broyden, harmonic-balance, "
                     "autopilot or seed001-thrust-moment)",
@@ -154,7 +155,8 @@ TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrim
   check_options(options);
   const bool automatic = options.method == "auto";
   const bool autopilot = options.method == "autopilot";
-  const bool simultaneous = options.method == "harmonic-balance" || autopilot ||
+  const bool shooting = options.method == "parallel-shooting";
+  const bool simultaneous = options.method == "harmonic-balance" || autopilot || shooting ||
                             (automatic && static_cast<bool>(coupled));
   if (simultaneous && !coupled)
     bad(fmt::format("trim method {} needs the rotor's coupled solver", options.method));
@@ -256,6 +258,7 @@ TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrim
     targets.scale = {rscale[0], rscale[1], rscale[2]};
     targets.tolerance = options.tolerance;
     targets.max_iterations = options.max_iterations;
+    if (shooting) targets.method = rotor::CoupledTrimMethod::kParallelShooting;
     if (autopilot) {
       // Inverse control-derivative gain: the first-harmonic Jacobian when there is one, else
       // forward differences of the rotor at the start.
@@ -296,7 +299,7 @@ TrimResult trim_wind_tunnel(const RotorEvaluator& evaluate, const WindTunnelTrim
                   (r.message.empty() ? std::string() : ": " + r.message);
       return r;
     }
-    res.method = autopilot ? "autopilot" : "harmonic-balance";
+    res.method = autopilot ? "autopilot" : shooting ? "parallel-shooting" : "harmonic-balance";
     res.revolutions = o.revolutions;
     res.converged = o.converged;
     res.iterations = o.iterations;

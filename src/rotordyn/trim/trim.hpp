@@ -42,7 +42,9 @@ struct TrimOptions {
   /// "newton-broyden" (default); "harmonic-balance" (wind-tunnel trim: controls, inflow and
   /// blade harmonics in one Newton iteration; needs a CoupledTrimSolver); "autopilot"
   /// (wind-tunnel trim: time integration with the controls driven once per revolution by the
-  /// inverse control-derivative gain; needs a CoupledTrimSolver); "auto" (wind-tunnel trim:
+  /// inverse control-derivative gain; needs a CoupledTrimSolver); "parallel-shooting"
+  /// (wind-tunnel trim: blade initial conditions, inflow and controls in one Newton iteration
+  /// on one-revolution integrations; needs a CoupledTrimSolver); "auto" (wind-tunnel trim:
   /// harmonic-balance when a CoupledTrimSolver is given, then newton-broyden from its best
   /// iterate if it does not converge; free-flight trim: newton-broyden); or
   /// "seed001-thrust-moment" (wind-tunnel trim to zero flapping only; needs
