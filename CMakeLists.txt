@@ -146,7 +146,12 @@ if(ROTORDYN_BENCH)
   foreach(src ${BENCH_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE rotordyn_lib benchmark::benchmark benchmark::benchmark_main)
+    if(name MATCHES "^bench_")
+      target_link_libraries(${name} PRIVATE rotordyn_lib benchmark::benchmark benchmark::benchmark_main)
+    else()
+      # Study programs with their own main (e.g. bench/trim_methods.cpp: CSV + plot).
+      target_link_libraries(${name} PRIVATE rotordyn_lib)
+    endif()
   endforeach()
 endif()
 

@@ -266,8 +266,8 @@ TEST(ModesCli, BadStructureInputExitsTwo) {
        "lag_spring"},
       {"method.yaml",
        rotor_case(good_root + "    elements:\n      - " + row + "}\n      - " + row + "}\n",
-                  "modes:\n  method: myklestad\n"),
-       "finite_element"},
+                  "modes:\n  method: transfer_matrix\n"),
+       "myklestad"},
       {"chord.yaml",
        rotor_case(good_root + "    elements:\n      - " + row +
                   ", cg_offset_chord: 0.1}\n      - " + row + "}\n"),

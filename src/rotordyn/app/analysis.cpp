@@ -79,9 +79,14 @@ void record_modes(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDire
   mj["rotor_speed_rad_s"] = omega;
   mj["rotor_speed_rpm"] = omega * 30.0 / kPi;
   mj["about"] =
-      "undamped rotating modes about the undeformed blade (no Coriolis, no damper in the "
-      "eigenproblem); shapes mass-normalised (x^T M x = 1, SI), one CSV per mode at the "
-      "element end nodes";
+      s.modes.method == "myklestad"
+          ? "undamped rotating modes about the undeformed blade by Myklestad transfer matrices "
+            "(no Coriolis, no damper, no axial field); shapes mass-normalised (sum m (w^2 + "
+            "v^2) + I phi^2 = 1, SI), one CSV per mode at the Myklestad stations"
+          : "undamped rotating modes about the undeformed blade (no Coriolis, no damper in the "
+            "eigenproblem); shapes mass-normalised (x^T M x = 1, SI), one CSV per mode at the "
+            "element end nodes";
+  if (s.modes.method == "myklestad") mj["segments"] = s.modes.stations;
   nlohmann::json blades = nlohmann::json::array();
   for (const BladeModesOutcome& b : o.modes) {
     const int ne = static_cast<int>(b.beam.elements.size());
@@ -106,7 +111,21 @@ void record_modes(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDire
                              {"selected", bool(b.selected[m])}};
       if (x.symmetry != blade::BeamModeSymmetry::kSingleBlade)
         mode["symmetry"] = blade::to_string(x.symmetry);
-      if (s.modes.shapes) {
+      if (s.modes.shapes && b.myklestad) {
+        // Myklestad: the fields it has (no u) at its stations, root to tip.
+        const blade::MyklestadMode& y = b.myklestad->modes[m];
+        const std::string name = fmt::format("mode_shape_blade{}_mode{:02d}.csv", b.blade, m + 1);
+        std::vector<io::CsvColumn> cols = {{"r/R", "-"}, {"r", "m"}};
+        for (int f = 1; f < 6; ++f) cols.push_back({kFieldNames[f], kFieldUnits[f]});
+        io::CsvTable t(cols);
+        for (Eigen::Index i = 0; i < b.myklestad->radius_m.size(); ++i) {
+          const double r = b.myklestad->radius_m(i);
+          t.add_row(
+              {r / R, r, y.lag_m(i), y.lag_slope(i), y.flap_m(i), y.flap_slope(i), y.twist_rad(i)});
+        }
+        dir.add_table(name, t);
+        mode["shape_file"] = name;
+      } else if (s.modes.shapes) {
         const std::string name = fmt::format("mode_shape_blade{}_mode{:02d}.csv", b.blade, m + 1);
         std::vector<io::CsvColumn> cols = {{"r/R", "-"}, {"r", "m"}};
         for (int f = 0; f < 6; ++f) cols.push_back({kFieldNames[f], kFieldUnits[f]});
@@ -127,6 +146,7 @@ void record_modes(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDire
                          {"elements", ne},
                          {"root_radius_m", b.beam.root_radius_m},
                          {"modes", list}};
+    if (b.myklestad) bj["stations"] = b.myklestad->radius_m.size();  // segments + 1
     if (!b.modified) {
       std::vector<int> same;
       for (int k = 1; k <= s.rotor.num_blades; ++k)
@@ -172,6 +192,91 @@ void record_modes(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDire
   dir.json()["modes"] = mj;
 }
 
+// Myklestad's frequencies as BeamMode summaries (no FE shape; no axial field). The lag-damper
+// damping ratio has the FE's definition c θ^E(root)² / (2ω) on the unit-modal-mass shape.
+blade::BeamMode myklestad_summary(const blade::MyklestadMode& m, double lag_damper_Nms_rad) {
+  blade::BeamMode x;
+  x.frequency_rad_s = m.frequency_rad_s;
+  x.eigenvalue_rad2_s2 = m.frequency_rad_s * m.frequency_rad_s;
+  x.frequency_Hz = m.frequency_Hz;
+  x.frequency_per_rev = m.frequency_per_rev;
+  x.flap_fraction = m.flap_fraction;
+  x.lag_fraction = m.lag_fraction;
+  x.torsion_fraction = m.torsion_fraction;
+  x.kind = m.kind;
+  x.symmetry = m.symmetry;
+  if (m.frequency_rad_s > 0.0 && m.lag_slope.size() > 0) {
+    x.lag_damper_damping_ratio =
+        lag_damper_Nms_rad * m.lag_slope(0) * m.lag_slope(0) / (2.0 * m.frequency_rad_s);
+  }
+  return x;
+}
+
+// `modes: {method: myklestad}` (docs/theory/myklestad.md): the blade lumped into
+// s.modes.stations segments; the inputs the transfer matrices do not model are refused here,
+// naming the key, before anything is computed or written.
+void run_myklestad(const spec::CaseSpec& s, BladeModesOutcome& b) {
+  const std::string why =
+      "; use modes.method: finite_element, or set it to zero (examples/gazelle/"
+      "modes-myklestad.yaml)";
+  if (b.beam.root.pitch_flap_coupling != 0.0) {
+    throw InputError(s.modes.method_location,
+                     "method myklestad does not model pitch-flap coupling, but "
+                     "rotor.structure.root 'delta3' / 'pitch_flap_coupling' is " +
+                         fmt::format("{:g}", b.beam.root.pitch_flap_coupling) + " (tan delta3)" +
+                         why);
+  }
+  for (std::size_t e = 0; e < b.beam.elements.size(); ++e) {
+    if (b.beam.elements[e].tension_axis_offset_m != 0.0) {
+      throw InputError(s.modes.method_location,
+                       fmt::format("method myklestad does not model a tension-axis "
+                                   "offset, but element {} (from the root) of blade {} has "
+                                   "'tension_axis_offset' {:g} m",
+                                   e + 1, b.blade, b.beam.elements[e].tension_axis_offset_m) +
+                           why);
+    }
+  }
+  const int segments = s.modes.stations;
+  const int ne = static_cast<int>(b.beam.elements.size());
+  if (segments < ne) {
+    throw InputError(s.modes.stations_location,
+                     fmt::format("modes.stations >= the number of beam elements of blade {} ({}), "
+                                 "got {}",
+                                 b.blade, ne, segments));
+  }
+  // Too few segments for the centrifugal tension (myklestad.hpp) is an input error too.
+  auto solve = [&](double omega_rad_s) {
+    try {
+      return blade::myklestad_modes(b.beam, omega_rad_s, segments, s.modes.count);
+    } catch (const InputError& e) {
+      throw InputError(s.modes.stations_location,
+                       fmt::format("modes (method myklestad, {} stations) at {:.1f} rpm: {}",
+                                   segments, omega_rad_s * 30.0 / kPi, e.detail()));
+    }
+  };
+  const double omega = s.rotor.rotor_speed_rad_s;
+  b.myklestad = solve(omega);
+  for (const blade::MyklestadMode& m : b.myklestad->modes)
+    b.modes.push_back(myklestad_summary(m, b.beam.root.lag_damper_Nms_rad));
+  if (!s.modes.fan_plot) return;
+  // Fan plot as blade::fan_plot does it: equal steps 0 … max ratio, modes by frequency order.
+  blade::FanPlot fan;
+  const int n = s.modes.fan_speeds;
+  for (int i = 0; i < n; ++i) {
+    const double ratio = s.modes.fan_max_speed_ratio * i / (n - 1);
+    const blade::MyklestadModes at = solve(ratio * omega);
+    fan.speed_ratio.push_back(ratio);
+    fan.rotor_speed_rad_s.push_back(ratio * omega);
+    fan.frequency_Hz.emplace_back();
+    fan.kind.emplace_back();
+    for (const blade::MyklestadMode& m : at.modes) {
+      fan.frequency_Hz.back().push_back(m.frequency_Hz);
+      fan.kind.back().push_back(m.kind);
+    }
+  }
+  b.fan = std::move(fan);
+}
+
 // The `modes` analysis: blade 1 and every modified blade (identical blades share blade 1's).
 std::vector<BladeModesOutcome> run_modes(const spec::CaseSpec& s, std::ostream* progress) {
   std::vector<BladeModesOutcome> out;
@@ -199,12 +304,16 @@ std::vector<BladeModesOutcome> run_modes(const spec::CaseSpec& s, std::ostream* 
       *progress << fmt::format("rotordyn: modes of blade {} ({} elements, {})\n", b.blade,
                                b.beam.elements.size(), s.modes.method);
     }
-    b.modes = blade::beam_modes(b.beam, omega, s.modes.count);
-    b.selected = blade::select_modes(b.modes, rule);
-    if (s.modes.fan_plot) {
-      b.fan = blade::fan_plot(b.beam, omega, s.modes.fan_max_speed_ratio, s.modes.fan_speeds,
-                              s.modes.count);
+    if (s.modes.method == "myklestad") {
+      run_myklestad(s, b);
+    } else {
+      b.modes = blade::beam_modes(b.beam, omega, s.modes.count);
+      if (s.modes.fan_plot) {
+        b.fan = blade::fan_plot(b.beam, omega, s.modes.fan_max_speed_ratio, s.modes.fan_speeds,
+                                s.modes.count);
+      }
     }
+    b.selected = blade::select_modes(b.modes, rule);
     out.push_back(std::move(b));
   }
   return out;

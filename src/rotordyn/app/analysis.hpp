@@ -10,6 +10,7 @@
 
 #include "rotordyn/blade/beam_modes.hpp"
 #include "rotordyn/blade/modal_analysis.hpp"
+#include "rotordyn/blade/myklestad.hpp"
 #include "rotordyn/io/results.hpp"
 #include "rotordyn/rotor/rotor.hpp"
 #include "rotordyn/rotor/stability.hpp"
@@ -23,9 +24,12 @@ struct BladeModesOutcome {
   int blade = 1;          ///< 1-based blade number
   bool modified = false;  ///< has span modifiers (damage)
   blade::BeamBlade beam;  ///< the blade as analysed (modifiers applied, elements split)
+  /// Frequencies, energy fractions and kinds; `shape` is empty for method myklestad, whose
+  /// shapes at the stations are in `myklestad`.
   std::vector<blade::BeamMode> modes;
   std::vector<bool> selected;  ///< modal-reduction selection
   std::optional<blade::FanPlot> fan;
+  std::optional<blade::MyklestadModes> myklestad;  ///< method myklestad only
 };
 
 /// What one case produced.

@@ -99,15 +99,64 @@ double beam_tension_inboard_N(const BeamSection& p, double r_in, double t_out, d
 
 BeamElementMatrices beam_element_matrices(const BeamSection& p, double r_in, double t_out,
                                           double omega) {
+  if (!std::isfinite(r_in) || r_in < 0.0)
+    throw InputError({}, "a finite element radius >= 0, outboard tension and rotor speed");
+  BeamElementFrame frame;
+  frame.origin_m = Eigen::Vector3d(r_in, 0.0, 0.0);
+  return beam_element_matrices(p, frame, t_out, omega);
+}
+
+namespace {
+
+void check_frame(const BeamElementFrame& f) {
+  if (!f.axes.allFinite() || !f.origin_m.allFinite())
+    throw InputError({}, "a finite beam element frame");
+  if ((f.axes.transpose() * f.axes - Eigen::Matrix3d::Identity()).norm() > 1e-9 ||
+      f.axes.determinant() < 0.0)
+    throw InputError({}, "beam element axes that are orthonormal and right-handed");
+}
+
+// P = diag(1, 1, 0): projection on the disk plane (the centrifugal field is Ω² P X).
+Eigen::Matrix3d disk_projection() {
+  Eigen::Matrix3d pr = Eigen::Matrix3d::Zero();
+  pr(0, 0) = pr(1, 1) = 1.0;
+  return pr;
+}
+
+}  // namespace
+
+Eigen::Vector3d beam_centrifugal_force_N_hub(const BeamSection& p, const BeamElementFrame& f,
+                                             double omega) {
   check_section(p);
-  if (!std::isfinite(r_in) || r_in < 0.0 || !std::isfinite(t_out) || !std::isfinite(omega))
+  check_frame(f);
+  const double l = p.length_m, eg = p.cg_offset_m;
+  const Eigen::Vector3d mean_local(0.5 * l * l, l * eg * std::cos(p.pitch_rad),
+                                   l * eg * std::sin(p.pitch_rad));
+  return p.centrifugal_mass() * omega * omega * disk_projection() *
+         (l * f.origin_m + f.axes * mean_local);
+}
+
+BeamElementMatrices beam_element_matrices(const BeamSection& p, const BeamElementFrame& frame,
+                                          double t_out, double omega) {
+  check_section(p);
+  check_frame(frame);
+  if (!std::isfinite(t_out) || !std::isfinite(omega))
     throw InputError({}, "a finite element radius >= 0, outboard tension and rotor speed");
   const double l = p.length_m, m = p.mass_kg_m, w2 = omega * omega;
   const double mc = p.centrifugal_mass();  // mass in the Ω² terms (= m unless overridden)
   const double ea_off = p.tension_axis_offset_m;
   const double c = std::cos(p.pitch_rad), s = std::sin(p.pitch_rad);
   const double k1sq = p.km1_m * p.km1_m, k2sq = p.km2_m * p.km2_m, eg = p.cg_offset_m;
-  const double r_out = r_in + l;
+  // Centrifugal field in local components (docs/theory/beam-element.md, "Precone, sweep and
+  // droop"): |P X|² = R_lᵀ G R_l + 2 gᵀ R_l + const, G = Aᵀ P A, g = Aᵀ P O. Radial element in
+  // the disk plane: G = diag(1, 1, 0), g = (r_in, 0, 0).
+  const Eigen::Matrix3d gm = frame.axes.transpose() * disk_projection() * frame.axes;
+  const Eigen::Vector3d gv = frame.axes.transpose() * disk_projection() * frame.origin_m;
+  // Section integrals of the Ω² terms: ∫ρ = m_cf, ∫ρy₀ = m_cf e_y, ∫ρz₀ = m_cf e_z and the
+  // second moments I_yy, I_zz, I_yz of (y₀, z₀) = η(cosθ, sinθ) + ζ(−sinθ, cosθ).
+  const double ey = eg * c, ez = eg * s;
+  const double iyy = mc * (k2sq * c * c + k1sq * s * s), izz = mc * (k2sq * s * s + k1sq * c * c);
+  const double iyz = mc * (k2sq - k1sq) * s * c;
   // Pitch-rotated bending stiffness (seed 002 notes §1.2, U): with the in-plane deflection
   // measured toward the leading edge (v_lead = −v), U = ½[EI_vv v_lead''² + 2 EI_vw v_lead''w''
   // + EI_ww w''²].
@@ -119,22 +168,31 @@ BeamElementMatrices beam_element_matrices(const BeamSection& p, double r_in, dou
   out.mass.setZero();
   out.stiffness.setZero();
   const Quadrature q = gauss_legendre(4, 0.0, 1.0);
-  for (std::size_t g = 0; g < q.nodes.size(); ++g) {
-    const double xi = q.nodes[g], dr = q.weights[g] * l;
-    const double r = r_in + xi * l;
-    // Centrifugal tension T(r) = ∫_r^R m Ω² ρ dρ (seed 002 notes §1.2, kinetic energy [R]).
-    const double tension = t_out + 0.5 * mc * w2 * (r_out * r_out - r * r);
+  using Row = Eigen::Matrix<double, 1, kBeamElementDofs>;
+  using Rows3 = Eigen::Matrix<double, 3, kBeamElementDofs>;
+  auto sym = [](const auto& a, const auto& b) {
+    return BeamElementMatrix(a.transpose() * b + b.transpose() * a);
+  };
+  // Hessian of R_aᵀ G R_b + R_bᵀ G R_a for 3-row displacement fields.
+  auto gsym = [&gm](const Rows3& a, const Rows3& b) {
+    return BeamElementMatrix(a.transpose() * gm * b + b.transpose() * gm * a);
+  };
+  for (std::size_t gp = 0; gp < q.nodes.size(); ++gp) {
+    const double xi = q.nodes[gp], dr = q.weights[gp] * l;
+    const double x = xi * l;  // distance from the element origin along its axis
+    // Axial force T(x) = T_out + ∫_x^l a·(centrifugal force) dx' (radial element: the
+    // centrifugal tension ∫_r^R m Ω² ρ dρ of seed 002 notes §1.2, kinetic energy [R]).
+    const double tension = t_out + mc * w2 *
+                                       (0.5 * gm(0, 0) * (l * l - x * x) +
+                                        (gv(0) + gm(0, 1) * ey + gm(0, 2) * ez) * (l - x));
     const BeamShapeRows n = beam_shape_rows(xi, l);
-    using Row = Eigen::Matrix<double, 1, kBeamElementDofs>;
     const Row vl = -n.v, dvl = -n.dv, ddvl = -n.ddv;  // lead-positive in-plane deflection
-    auto sym = [](const auto& a, const auto& b) {
-      return BeamElementMatrix(a.transpose() * b + b.transpose() * a);
-    };
-    // Kinetic energy, section point (r+u−v_lead'·y_s−w'·z_s, v_lead+y_s, w+z_s) with
+    // Kinetic energy, section point (x+u−v_lead'·y_s−w'·z_s, v_lead+y_s, w+z_s) with
     // (y_s, z_s) = η(cos, sin)(θ+φ) + ζ(−sin, cos)(θ+φ); ∫ρ = m, ∫ρη = m e_g, ∫ρη² = m k_m2²,
     // ∫ρζ² = m k_m1². Bending rotary inertia (m k² v'², w'²) is left out (Euler–Bernoulli), and
     // with it the axial–slope inertia coupling −2 m e_g u̇(cosθ v̇_lead' + sinθ ẇ') of the same
-    // order (keeping it without the rotary term would make M indefinite).
+    // order (keeping it without the rotary term would make M indefinite). Relative kinetic
+    // energy only (Coriolis left out), so M does not depend on the frame.
     BeamElementMatrix mass =
         m * (n.u.transpose() * n.u + vl.transpose() * vl + n.w.transpose() * n.w) +
         m * (k1sq + k2sq) * n.phi.transpose() * n.phi;
@@ -145,17 +203,42 @@ BeamElementMatrices beam_element_matrices(const BeamSection& p, double r_in, dou
     BeamElementMatrix stiff = p.ea_N * eps_a.transpose() * eps_a + ei_vv * ddvl.transpose() * ddvl +
                               ei_ww * n.ddw.transpose() * n.ddw + ei_vw * sym(ddvl, n.ddw) +
                               p.gj_Nm2 * n.dphi.transpose() * n.dphi;
-    // Centrifugal potential −½Ω²∫ρ(x² + y²), linearised about the undeformed blade:
-    //  tension stiffening ½T(v'² + w'²); spin softening −½mΩ²(u² + v²);
-    //  propeller moment ½mΩ²(k_m2² − k_m1²) cos2θ φ²;
-    //  c.g.-offset terms mΩ²e_g[sinθ v_lead φ + u(cosθ v_lead' + sinθ w') + r φ(cosθ w' − sinθ
-    //  v_lead')].
+    // Centrifugal potential V = −½Ω²∫ρ(R_lᵀ G R_l + 2 gᵀ R_l), second-order part, with
+    // R_l = R₀ + R₁ + R₂ (orders in the deflections):
+    //   R₁ = D + y₀ E_y + z₀ E_z, D = (u, v_lead, w), E_y = (−v_lead', 0, φ), E_z = (−w', −φ, 0);
+    //   R₂ = (φ(v_lead' z₀ − w' y₀), −½φ² y₀, −½φ² z₀), h = G R₀ + g;
+    //   V₂ = −½Ω²∫ρ[R₁ᵀ G R₁ + 2 hᵀ R₂] + ½T(v_lead'² + w'²).
+    // Slope × slope terms of order m k² (the centrifugal counterpart of the bending rotary
+    // inertia) are left out with it. For G = diag(1,1,0), g = (r,0,0) these are the terms
+    //  ½T(v'² + w'²) − ½mΩ²(u² + v²) + ½mΩ²(k_m2² − k_m1²) cos2θ φ²
+    //  + mΩ²e_g[sinθ v_lead φ + u(cosθ v_lead' + sinθ w') + r φ(cosθ w' − sinθ v_lead')].
+    Rows3 dm, ey_slope, ey_phi, ez_slope, ez_phi;
+    dm << n.u, vl, n.w;
+    ey_slope << -dvl, Row::Zero(), Row::Zero();
+    ey_phi << Row::Zero(), Row::Zero(), n.phi;
+    ez_slope << -n.dw, Row::Zero(), Row::Zero();
+    ez_phi << Row::Zero(), -n.phi, Row::Zero();
+    const Rows3 ey_all = ey_slope + ey_phi, ez_all = ez_slope + ez_phi;
+    // Hessian of ∫ρ R₁ᵀ G R₁ (without slope × slope parts).
+    BeamElementMatrix h1 =
+        mc * gsym(dm, dm) + mc * ey * 2.0 * gsym(dm, ey_all) + mc * ez * 2.0 * gsym(dm, ez_all);
+    auto no_slope_sq = [&](const Rows3& a_s, const Rows3& a_p, const Rows3& b_s, const Rows3& b_p) {
+      return BeamElementMatrix(gsym(a_p, b_p) + gsym(a_p, b_s) + gsym(a_s, b_p));
+    };
+    h1 += iyy * no_slope_sq(ey_slope, ey_phi, ey_slope, ey_phi) +
+          izz * no_slope_sq(ez_slope, ez_phi, ez_slope, ez_phi) +
+          iyz * (no_slope_sq(ey_slope, ey_phi, ez_slope, ez_phi) +
+                 no_slope_sq(ez_slope, ez_phi, ey_slope, ey_phi));
+    // Hessian of 2∫ρ hᵀR₂ = 2φ v_lead' C₁ − 2φ w' C₂ − φ² C₃.
+    const double hx0 = gm(0, 0) * x + gv(0), hy0 = gm(1, 0) * x + gv(1), hz0 = gm(2, 0) * x + gv(2);
+    const double c1 = hx0 * mc * ez + gm(0, 1) * iyz + gm(0, 2) * izz;
+    const double c2 = hx0 * mc * ey + gm(0, 1) * iyy + gm(0, 2) * iyz;
+    const double c3 =
+        hy0 * mc * ey + hz0 * mc * ez + gm(1, 1) * iyy + 2.0 * gm(1, 2) * iyz + gm(2, 2) * izz;
+    const BeamElementMatrix h2 = 2.0 * c1 * sym(n.phi, dvl) - 2.0 * c2 * sym(n.phi, n.dw) -
+                                 2.0 * c3 * n.phi.transpose() * n.phi;
     stiff += tension * (dvl.transpose() * dvl + n.dw.transpose() * n.dw);
-    stiff -= mc * w2 * (n.u.transpose() * n.u + vl.transpose() * vl);
-    stiff += mc * w2 * (k2sq - k1sq) * (c * c - s * s) * n.phi.transpose() * n.phi;
-    stiff += mc * w2 * eg *
-             (s * sym(vl, n.phi) + c * sym(n.u, dvl) + s * sym(n.u, n.dw) +
-              r * (c * sym(n.dw, n.phi) - s * sym(dvl, n.phi)));
+    stiff -= 0.5 * w2 * (h1 + h2);
     out.mass += dr * mass;
     out.stiffness += dr * stiff;
   }

@@ -66,8 +66,31 @@ BeamShapeRows beam_shape_rows(double s, double length_m);
 /// speed Ω, with the centrifugal tension at its outboard end T_out = ∫_{r_out}^{R} m Ω² ρ dρ.
 /// Exact 4-point Gauss–Legendre quadrature (integrands are polynomials of degree ≤ 7).
 /// Throws InputError for non-positive length, negative mass/stiffness or non-finite input.
+/// Same as the BeamElementFrame overload with axes = I and origin (r_inboard, 0, 0).
 BeamElementMatrices beam_element_matrices(const BeamSection& section, double r_inboard_m,
                                           double tension_outboard_N, double omega_rad_s);
+
+/// Undeformed position of one element in the hub (rotating) frame: x radial out, y lead (in
+/// the direction of rotation), z up (along Ω). Columns of `axes`: the element's axis a, lead
+/// direction b and normal n (orthonormal, right-handed); the local deflections u, v_lead, w are
+/// along a, b, n. A radial element in the disk plane has axes = I. Precone, sweep and droop
+/// (docs/theory/beam-element.md, "Precone, sweep and droop") give other axes.
+struct BeamElementFrame {
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();  ///< inboard end of the elastic axis
+};
+
+/// Element matrices for an element of any orientation, in its local DOFs. The centrifugal
+/// potential −½Ω²∫ρ|P X|² (P: projection on the disk plane) is expanded to second order about
+/// the undeformed (inclined) axis; T_out is the axial force at the outboard end (a · resultant
+/// of the centrifugal forces outboard). Throws InputError for a non-orthonormal frame.
+BeamElementMatrices beam_element_matrices(const BeamSection& section, const BeamElementFrame& frame,
+                                          double tension_outboard_N, double omega_rad_s);
+
+/// Resultant of the centrifugal forces on the element, hub frame:
+/// m_cf Ω² P [l O + A (l²/2, l e_g cosθ, l e_g sinθ)].
+Eigen::Vector3d beam_centrifugal_force_N_hub(const BeamSection& section,
+                                             const BeamElementFrame& frame, double omega_rad_s);
 
 /// Centrifugal tension at the inboard end, T_in = T_out + m_cf Ω² (r_out² − r_in²)/2, with
 /// m_cf = section.centrifugal_mass().

@@ -43,7 +43,80 @@ std::vector<int> dof_groups(int n_elements) {
   return group;
 }
 
+// Rotations about the hub/local axes (right-handed, angle in rad).
+Eigen::Matrix3d rotation_y(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
+Eigen::Matrix3d rotation_z(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+// Node-DOF transformation q_element = T6 q_node for node components in a frame rotated by
+// rr = A_elementᵀ A_node: translations (u, v_lead, w) = (u, −v, w) and small rotations about
+// (a, b, n) = (φ, −w', v_lead') = (φ, −w', −v') both transform with rr (Bir & Chopra UMARC
+// junction transformation).
+Eigen::Matrix<double, kBeamNodeDofs, kBeamNodeDofs> node_transformation(const Eigen::Matrix3d& rr) {
+  // q = J [t; ρ] with t = (u, v_lead, w), ρ = (φ, −w', v_lead').
+  Eigen::Matrix<double, kBeamNodeDofs, kBeamNodeDofs> j =
+      Eigen::Matrix<double, kBeamNodeDofs, kBeamNodeDofs>::Zero();
+  j(kDofU, 0) = 1.0;
+  j(kDofV, 1) = -1.0;
+  j(kDofW, 2) = 1.0;
+  j(kDofPhi, 3) = 1.0;
+  j(kDofWs, 4) = -1.0;
+  j(kDofVs, 5) = -1.0;
+  Eigen::Matrix<double, kBeamNodeDofs, kBeamNodeDofs> r =
+      Eigen::Matrix<double, kBeamNodeDofs, kBeamNodeDofs>::Zero();
+  r.topLeftCorner<3, 3>() = rr;
+  r.bottomRightCorner<3, 3>() = rr;
+  return j * r * j.transpose();
+}
+
 }  // namespace
+
+std::vector<BeamElementFrame> beam_element_frames(const BeamBlade& blade) {
+  const int ne = static_cast<int>(blade.elements.size());
+  if (!std::isfinite(blade.precone_rad) || std::abs(blade.precone_rad) > 0.5 * std::numbers::pi)
+    throw InputError({}, "a finite precone angle within ±90°");
+  const double tip = blade.tip_radius_m();
+  const double tol = 1e-9 * std::max(tip, 1.0);
+  std::vector<double> r_in(ne);
+  double r = blade.root_radius_m;
+  for (int e = 0; e < ne; ++e) {
+    r_in[e] = r;
+    r += blade.elements[e].length_m;
+  }
+  // Kink rotation at each node, applied from the root outward.
+  std::vector<Eigen::Matrix3d> kink_at(ne, Eigen::Matrix3d::Identity());
+  std::vector<BeamKink> kinks = blade.kinks;
+  std::stable_sort(kinks.begin(), kinks.end(),
+                   [](const BeamKink& a, const BeamKink& b) { return a.radius_m < b.radius_m; });
+  for (const BeamKink& k : kinks) {
+    if (!std::isfinite(k.radius_m) || !std::isfinite(k.sweep_rad) || !std::isfinite(k.droop_rad) ||
+        std::abs(k.sweep_rad) > 0.5 * std::numbers::pi ||
+        std::abs(k.droop_rad) > 0.5 * std::numbers::pi)
+      throw InputError({}, "finite kink radius, and sweep and droop angles within ±90°");
+    int node = -1;
+    for (int e = 0; e < ne; ++e)
+      if (std::abs(r_in[e] - k.radius_m) <= tol) node = e;
+    if (node < 0)
+      throw InputError({},
+                       "a sweep/droop kink radius at an element boundary between the root and "
+                       "the tip (root radius + sum of element lengths)");
+    // Sweep aft: rotation by −Λ_s about n; droop down: rotation by +Λ_d about the lead axis.
+    kink_at[node] = kink_at[node] * rotation_z(-k.sweep_rad) * rotation_y(k.droop_rad);
+  }
+  std::vector<BeamElementFrame> frames(ne);
+  Eigen::Matrix3d axes = rotation_y(-blade.precone_rad);  // precone up about the lead axis
+  Eigen::Vector3d origin(blade.root_radius_m, 0.0, 0.0);
+  for (int e = 0; e < ne; ++e) {
+    axes = axes * kink_at[e];
+    frames[e].axes = axes;
+    frames[e].origin_m = origin;
+    origin += axes.col(0) * blade.elements[e].length_m;
+  }
+  return frames;
+}
 
 double BeamBlade::tip_radius_m() const {
   double r = root_radius_m;
@@ -103,24 +176,34 @@ BeamSystem assemble_beam(const BeamBlade& blade, double omega_rad_s, bool collec
   BeamSystem sys;
   sys.mass = Eigen::MatrixXd::Zero(n, n);
   sys.stiffness = Eigen::MatrixXd::Zero(n, n);
-  // Element inboard radii, then tension from the tip inward (T(R) = 0).
-  std::vector<double> r_in(ne);
-  double r = blade.root_radius_m;
-  for (int e = 0; e < ne; ++e) {
-    r_in[e] = r;
-    r += blade.elements[e].length_m;
-  }
+  const bool inclined = blade.precone_rad != 0.0 || !blade.kinks.empty();
+  if (inclined && root.type == BeamRootType::kTeetering)
+    throw InputError({}, "precone, sweep and droop with a hingeless or articulated root only");
+  // Element frames, then the axial force from the tip inward: T_out(e) = a_e · (resultant of
+  // the centrifugal forces outboard of e) (T(R) = 0).
+  const std::vector<BeamElementFrame> frames = beam_element_frames(blade);
+  Eigen::Vector3d outboard_force_N_hub = Eigen::Vector3d::Zero();
   double tension_N = 0.0;
   for (int e = ne - 1; e >= 0; --e) {
     const BeamSection& sec = blade.elements[e];
-    const BeamElementMatrices km = beam_element_matrices(sec, r_in[e], tension_N, omega_rad_s);
+    const double t_out = frames[e].axes.col(0).dot(outboard_force_N_hub);
+    BeamElementMatrices km = beam_element_matrices(sec, frames[e], t_out, omega_rad_s);
+    // Junction at a kink: the outboard node's DOFs are in the next element's frame.
+    if (e + 1 < ne && frames[e + 1].axes != frames[e].axes) {
+      BeamElementMatrix t = BeamElementMatrix::Identity();
+      t.block<kBeamNodeDofs, kBeamNodeDofs>(kBeamNodeDofs, kBeamNodeDofs) =
+          node_transformation(frames[e].axes.transpose() * frames[e + 1].axes);
+      km.mass = (t.transpose() * km.mass * t).eval();
+      km.stiffness = (t.transpose() * km.stiffness * t).eval();
+    }
     const auto map = element_map(ne, e);
     for (int b = 0; b < kBeamElementDofs; ++b)
       for (int a = 0; a < kBeamElementDofs; ++a) {
         sys.mass(map[a], map[b]) += km.mass(a, b);
         sys.stiffness(map[a], map[b]) += km.stiffness(a, b);
       }
-    tension_N = beam_tension_inboard_N(sec, r_in[e], tension_N, omega_rad_s);
+    outboard_force_N_hub += beam_centrifugal_force_N_hub(sec, frames[e], omega_rad_s);
+    tension_N = frames[e].axes.col(0).dot(outboard_force_N_hub);
   }
   const int iu = beam_node_dof(0, kDofU), iv = beam_node_dof(0, kDofV);
   const int ivs = beam_node_dof(0, kDofVs), iw = beam_node_dof(0, kDofW);

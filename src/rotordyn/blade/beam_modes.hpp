@@ -35,15 +35,38 @@ struct BeamRoot {
   double lag_damper_Nms_rad = 0.0;
 };
 
+/// A kink of the elastic axis at an element boundary (docs/theory/beam-element.md, "Precone,
+/// sweep and droop"): the elements outboard of `radius_m` are rotated, relative to the
+/// elements inboard of it, by the sweep Λ_s about the local normal n (positive aft, i.e. toward
+/// lag), then by the droop Λ_d about the swept lead axis (positive down).
+struct BeamKink {
+  double radius_m = 0.0;  ///< spanwise coordinate of the kink (root radius + element lengths)
+  double sweep_rad = 0.0;
+  double droop_rad = 0.0;
+};
+
 /// One blade: elements from root to tip, piecewise-constant properties.
 struct BeamBlade {
   double root_radius_m = 0.0;  ///< inboard end of the first element (clamp or hinge radius)
   std::vector<BeamSection> elements;
   BeamRoot root;
+  /// Precone β_p: the whole elastic axis is inclined up out of the disk plane by β_p about the
+  /// lead axis through the root point (root_radius_m, 0, 0). Root hinges, clamp and the pitch
+  /// bearing are in the preconed blade frame. Hingeless and articulated roots only.
+  double precone_rad = 0.0;
+  /// Sweep/droop kinks, each at an element boundary (any order; applied inboard to outboard).
+  /// Element lengths, and so the spanwise coordinate, are measured along the (kinked) axis.
+  std::vector<BeamKink> kinks;
   double tip_radius_m() const;
 };
 
-/// Global DOF numbering: end node i (0 = root) holds u v v' w w' φ at 6 i + BeamNodeDof;
+/// Undeformed frame of each element (hub frame, beam_element.hpp), from the precone and the
+/// kinks. Throws InputError for a kink that is not at an element boundary inboard of the tip.
+std::vector<BeamElementFrame> beam_element_frames(const BeamBlade& blade);
+
+/// Global DOF numbering: end node i (0 = root) holds u v v' w w' φ at 6 i + BeamNodeDof,
+/// components in the frame of the element outboard of the node (the last element's for the
+/// tip); at a kink the inboard element is joined through the rotation of the 6 node DOFs;
 /// element e's interior DOFs φ(1/2), u(1/3), u(2/3) follow all node DOFs, at
 /// 6 (n_elements + 1) + 3 e + k.
 int beam_node_dof(int node, BeamNodeDof dof);

@@ -1,10 +1,12 @@
 #include "rotordyn/blade/myklestad.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "rotordyn/core/error.hpp"
@@ -43,6 +45,9 @@ struct Prepared {
   double omega = 0;
   double root_tension = 0;  // T_0 (Eq. 21 at the root station)
   bool coupled = false;     // c.g. offsets couple bending and torsion
+  // Row weights that make the state rows dimensionless (force F0, length L) for the
+  // orthonormalisation of the natural-mode march (docs/theory/myklestad.md, "Conditioning").
+  std::array<double, kRows> row_weight{};
 };
 
 // Largest T l²/EI of a segment accepted (docs/theory/myklestad.md, "Tension parameter").
@@ -165,6 +170,17 @@ Prepared prepare(const MyklestadBlade& b, double omega_rad_s) {
     p.seg[n] = k;
   }
   p.root_tension = tension + p.mass_cf[0] * omega_rad_s * omega_rad_s * p.radius[0];
+  double length = 0.0, ei_max = 0.0;
+  for (const MyklestadSegment& g : b.segments) {
+    length += g.length_m;
+    ei_max = std::max(
+        {ei_max, g.ei_flap_Nm2, g.ei_lag_Nm2, g.ei_flap_outboard_Nm2, g.ei_lag_outboard_Nm2});
+  }
+  const double force = std::max({ei_max / (length * length), p.root_tension, 1e-300});
+  for (int row : {kSF, kSE}) p.row_weight[row] = 1.0 / force;
+  for (int row : {kMF, kME, kQ}) p.row_weight[row] = 1.0 / (force * length);
+  for (int row : {kZ, kX}) p.row_weight[row] = 1.0 / length;
+  for (int row : {kTF, kTE, kPhi}) p.row_weight[row] = 1.0;
   return p;
 }
 
@@ -256,11 +272,39 @@ cd load_value<cd>(cd v) {
   return v;
 }
 
+// Orthonormalisation of the five homogeneous columns during the natural-mode march
+// (Godunov's method; Conte, SIAM Review 8, 1966): at each station the weighted columns W X are
+// replaced by Q of W X = Q R, i.e. X ← X R⁻¹. Without it a soft segment under tension makes
+// every column grow like exp(l √(T/EI)) and the determinant is lost to cancellation (the
+// Gazelle blade's element 6: e^38). The determinant is then D / Π|det R|, the same sign
+// (Π|det R| > 0 is continuous in ω), so the roots are unchanged. `r_factors[n]` holds station
+// n's R (root→tip); `column_sign[k]` the product of the signs of R_kk, which keeps the
+// separate bending (columns 0–3) and torsion (column 4) determinants continuous.
+struct Orthonormalisation {
+  std::vector<Eigen::Matrix<double, 5, 5>> r_factors;
+  std::array<double, 5> column_sign{1, 1, 1, 1, 1};
+};
+
+void orthonormalise(const Prepared& p, StateMat<double>& x, Eigen::Matrix<double, 5, 5>& r,
+                    std::array<double, 5>& column_sign) {
+  Eigen::Matrix<double, kRows, 5> a = x.leftCols<5>();
+  for (int row = 0; row < kRows; ++row) a.row(row) *= p.row_weight[row];
+  const Eigen::HouseholderQR<Eigen::Matrix<double, kRows, 5>> qr(a);
+  r = qr.matrixQR().topRows<5>().triangularView<Eigen::Upper>();
+  Eigen::Matrix<double, kRows, 5> q =
+      qr.householderQ() * Eigen::Matrix<double, kRows, 5>::Identity();
+  for (int row = 0; row < kRows; ++row) q.row(row) /= p.row_weight[row];
+  x.leftCols<5>() = q;
+  for (int k = 0; k < 5; ++k)
+    if (r(k, k) < 0) column_sign[k] = -column_sign[k];
+}
+
 // Tip → root integration (seed 001 L715–731); `history`, when given, receives the state at
-// each station (after its mass) indexed root→tip.
+// each station (after its mass) indexed root→tip; `ortho` (real march only) orthonormalises
+// the homogeneous columns at each station.
 template <class S>
 StateMat<S> march(const Prepared& p, double w, const LoadsView& loads,
-                  std::vector<StateMat<S>>* history) {
+                  std::vector<StateMat<S>>* history, Orthonormalisation* ortho = nullptr) {
   const std::size_t ns = p.mass.size();
   StateMat<S> x = StateMat<S>::Zero();
   x(kTF, 0) = x(kZ, 1) = x(kTE, 2) = x(kX, 3) = x(kPhi, 4) = S(1.0);
@@ -277,6 +321,12 @@ StateMat<S> march(const Prepared& p, double w, const LoadsView& loads,
                              -om2 * p.radius[n] * p.se_cf[n]};
     apply_station<S>(k, x, load_value<S>(loads.f(n)), load_value<S>(loads.d(n)),
                      load_value<S>(loads.q(n)));
+    if constexpr (std::is_same_v<S, double>) {
+      if (ortho) {
+        if (ortho->r_factors.size() != ns) ortho->r_factors.resize(ns);
+        orthonormalise(p, x, ortho->r_factors[n], ortho->column_sign);
+      }
+    }
     if (history) (*history)[n] = x;
   }
   return x;
@@ -369,17 +419,21 @@ Eigen::Matrix<S, 5, 5> coupled_matrix(const RootRows<S>& rows, const StateMat<S>
 
 // Without offsets: the 4 × 4 bending and the scalar torsion determinants. With offsets: the
 // coupled 5 × 5 in `bend` and a constant `tors` (no roots of its own).
+// Both are scaled by the positive Π|det R| of the orthonormalised march.
 Determinants determinants(const Prepared& p, const RootRows<double>& rows, double w) {
-  const StateMat<double> x = march<double>(p, w, LoadsView{}, nullptr);
+  Orthonormalisation ortho;
+  const StateMat<double> x = march<double>(p, w, LoadsView{}, nullptr, &ortho);
+  const std::array<double, 5>& sg = ortho.column_sign;
+  const double bend_sign = sg[0] * sg[1] * sg[2] * sg[3];
   Determinants d;
   if (p.coupled) {
-    d.bend = coupled_matrix(rows, x).determinant();
+    d.bend = bend_sign * sg[4] * coupled_matrix(rows, x).determinant();
     d.tors = 1.0;
     return d;
   }
   const Eigen::Matrix4d a = rows.bend * x.leftCols<4>();
-  d.bend = a.determinant();
-  d.tors = (rows.tors * x.col(4))(0);
+  d.bend = bend_sign * a.determinant();
+  d.tors = sg[4] * (rows.tors * x.col(4))(0);
   return d;
 }
 
@@ -499,22 +553,27 @@ double sum_sq_weighted(const std::vector<double>& wts, const Eigen::VectorXd& v)
 }
 
 MyklestadMode build_mode(const Prepared& p, const RootRows<double>& rows, double w, bool torsion) {
-  Eigen::Matrix<double, 5, 1> tip = Eigen::Matrix<double, 5, 1>::Zero();
+  // Null vector c_0 in the root basis of the orthonormalised march; outboard, the columns of
+  // station n+1 carry c_{n+1} = R_n⁻¹ c_n (X_n R_n is station n+1's basis carried to n).
+  std::vector<StateMat<double>> hist;
+  Orthonormalisation ortho;
+  const StateMat<double> x = march<double>(p, w, LoadsView{}, &hist, &ortho);
+  Eigen::Matrix<double, 5, 1> c = Eigen::Matrix<double, 5, 1>::Zero();
   if (p.coupled) {
-    const StateMat<double> x = march<double>(p, w, LoadsView{}, nullptr);
     Eigen::JacobiSVD<Eigen::Matrix<double, 5, 5>> svd(coupled_matrix(rows, x), Eigen::ComputeFullV);
-    tip = svd.matrixV().col(4);
+    c = svd.matrixV().col(4);
   } else if (torsion) {
-    tip(4) = 1.0;
+    c(4) = 1.0;
   } else {
-    const StateMat<double> x = march<double>(p, w, LoadsView{}, nullptr);
     const Eigen::Matrix4d a = rows.bend * x.leftCols<4>();
     Eigen::JacobiSVD<Eigen::Matrix4d> svd(a, Eigen::ComputeFullV);
-    tip.head<4>() = svd.matrixV().col(3);
+    c.head<4>() = svd.matrixV().col(3);
   }
-  std::vector<StateMat<double>> hist;
-  march<double>(p, w, LoadsView{}, &hist);
   const Eigen::Index ns = static_cast<Eigen::Index>(hist.size());
+  std::vector<Eigen::Matrix<double, 5, 1>> coeff(static_cast<std::size_t>(ns));
+  coeff[0] = c;
+  for (Eigen::Index i = 1; i < ns; ++i)
+    coeff[i] = ortho.r_factors[i - 1].triangularView<Eigen::Upper>().solve(coeff[i - 1]);
   MyklestadMode m;
   m.frequency_rad_s = w;
   m.frequency_Hz = w / (2.0 * std::numbers::pi);
@@ -524,7 +583,7 @@ MyklestadMode build_mode(const Prepared& p, const RootRows<double>& rows, double
   for (int k = 0; k < 7; ++k) {
     fields[k].resize(ns);
     for (Eigen::Index i = 0; i < ns; ++i)
-      fields[k](i) = (hist[i].row(rows_of[k]).head<5>() * tip)(0);
+      fields[k](i) = (hist[i].row(rows_of[k]).head<5>() * coeff[i])(0);
   }
   const double ef = sum_sq_weighted(p.mass, fields[0]);
   const double el = sum_sq_weighted(p.mass, fields[1]);
@@ -587,6 +646,12 @@ MyklestadBlade myklestad_blade(const BeamBlade& blade, int n_segments) {
                              std::to_string(ne) + "), got " + std::to_string(n_segments));
   if (!std::isfinite(blade.root_radius_m) || blade.root_radius_m < 0.0)
     throw InputError({}, "a finite blade root radius >= 0");
+  // The seed 001 transfer matrices are for a straight blade in the disk plane.
+  if (blade.precone_rad != 0.0 || !blade.kinks.empty())
+    throw InputError({{}, 0, 0, "modes.method"},
+                     "a blade without precone, sweep or droop for method myklestad (the seed 001 "
+                     "transfer matrices are for a straight blade in the disk plane); use "
+                     "modes.method: finite_element");
   for (int e = 0; e < ne; ++e) {
     const BeamSection& s = blade.elements[e];
     if (!(s.length_m > 0.0) || !std::isfinite(s.length_m))
@@ -826,13 +891,16 @@ MyklestadForcedResponse myklestad_forced_response(const MyklestadBlade& blade, d
     Eigen::Matrix<cd, 5, 1> rhs5;
     rhs5.head<4>() = rhs;
     rhs5(4) = bt;
-    Eigen::JacobiSVD<Eigen::Matrix<cd, 5, 5>> svd5(coupled_matrix(rows, x),
-                                                   Eigen::ComputeFullU | Eigen::ComputeFullV);
-    if (!(svd5.singularValues()(4) > 1e-13 * svd5.singularValues()(0)))
+    // Dynamic size: g++ 12 -O2/-O3 reports a false -Wmaybe-uninitialized in the fixed-size
+    // 5 × 5 complex JacobiSVD.
+    const Eigen::MatrixXcd a5 = coupled_matrix(rows, x);
+    Eigen::JacobiSVD<Eigen::MatrixXcd> svd5(a5, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::VectorXd sv5 = svd5.singularValues();
+    if (!(sv5(4) > 1e-13 * sv5(0)))
       throw ConvergenceError("Myklestad forced response: the forcing frequency " +
                              std::to_string(w) +
                              " rad/s is a natural frequency of the undamped blade");
-    tip.head<5>() = svd5.solve(rhs5);
+    tip.head<5>() = svd5.solve(Eigen::VectorXcd(rhs5));
   } else {
     tip.head<4>() = svd.solve(rhs);
     tip(4) = std::abs(at) == 0.0 ? cd(0.0) : bt / at;

@@ -148,7 +148,8 @@ struct MyklestadModes {
 
 /// Lowest natural modes (at most max_modes ≥ 1) at rotor speed Ω: the bending determinant
 /// (4 × 4, twist-coupled flatwise/edgewise) and the torsion determinant — one 5 × 5
-/// determinant when c.g. offsets couple them — are scanned in ω and their sign changes refined
+/// determinant when c.g. offsets couple them — are scanned in ω (tip columns orthonormalised
+/// at every station, docs/theory/myklestad.md "Conditioning") and their sign changes refined
 /// by Brent's method (seed 001 L1321–1333, method of its Ref. 7).
 /// Undamped: dampers and aerodynamic damping are left out. Modes at ω ≤ 0 (rigid-body or
 /// divergent) are not reported. Throws InputError for bad blade data.
@@ -160,7 +161,7 @@ MyklestadModes myklestad_modes(const BeamBlade& blade, double omega_rad_s, int n
 
 /// Boundary determinant D(ω) of the bending (4 × 4) or torsion (1 × 1) problem (without c.g.
 /// offsets; with them the coupled 5 × 5 one is returned by both): real and finite for every ω
-/// (an entire function of ω², so it has no poles). Exposed for tests.
+/// (D / Π|det R| of the orthonormalised march: the roots of D, no poles). Exposed for tests.
 double myklestad_bending_determinant(const MyklestadBlade& blade, double omega_rad_s,
                                      double frequency_rad_s);
 double myklestad_torsion_determinant(const MyklestadBlade& blade, double omega_rad_s,

@@ -297,6 +297,54 @@ void read_damage(const Section& st, int num_blades, double R, StructureSpec& spe
   }
 }
 
+// Precone, sweep and droop of the elastic axis (docs/theory/beam-element.md, "Precone, sweep
+// and droop"): `precone` (angle), `sweep: {radius | radius_r, angle}`, `droop: {…}`; a kink
+// radius is the spanwise coordinate of an element boundary strictly inside the blade.
+void read_structure_geometry(const Section& s, const StructureUnits& u, double R,
+                             blade::BeamBlade& b) {
+  const bool teetering = b.root.type == blade::BeamRootType::kTeetering;
+  const Range half_pi = Range::closed(-kPi / 2 + 1e-9, kPi / 2 - 1e-9);
+  if (has_angle(s, "precone")) {
+    if (teetering)
+      s.fail("precone", "no precone on a teetering root (hingeless or articulated only)");
+    b.precone_rad = s.angle("precone", half_pi);
+  }
+  std::vector<double> nodes;  // element boundaries strictly between root and tip
+  double r_node = b.root_radius_m;
+  for (std::size_t e = 0; e + 1 < b.elements.size(); ++e) {
+    r_node += b.elements[e].length_m;
+    nodes.push_back(r_node);
+  }
+  for (const char* key : {"sweep", "droop"}) {
+    if (!s.has(key)) continue;
+    if (teetering)
+      s.fail(key, fmt::format("no {} on a teetering root (hingeless or articulated only)", key));
+    const Section k = s.section(key);
+    at_most_one(k, k.has("radius"), "radius", k.has("radius_r"), "radius_r");
+    if (!k.has("radius") && !k.has("radius_r"))
+      k.fail("radius", "'radius' (quantity, spanwise coordinate of the kink) or 'radius_r' (r/R)");
+    const double radius_m = k.has("radius_r")
+                                ? k.number("radius_r", Range{0.0, 1.0, false, false}) * R
+                                : *u.get(k, "radius", "m", u.length(), Range::positive());
+    const auto at = std::find_if(nodes.begin(), nodes.end(),
+                                 [&](double x) { return std::abs(x - radius_m) <= 1e-6 * R; });
+    if (at == nodes.end()) {
+      std::string list;
+      for (double x : nodes) list += fmt::format("{}{:.6g}", list.empty() ? "" : ", ", x / R);
+      k.fail(k.has("radius_r") ? "radius_r" : "radius",
+             fmt::format("a kink radius at an element boundary inside the blade (r/R = {:.6g} "
+                         "given; boundaries at r/R = {})",
+                         radius_m / R, list.empty() ? "none" : list));
+    }
+    blade::BeamKink kink;
+    kink.radius_m = *at;
+    const double angle = k.angle("angle", half_pi);
+    (std::string_view(key) == "sweep" ? kink.sweep_rad : kink.droop_rad) = angle;
+    b.kinks.push_back(kink);
+    k.finish();
+  }
+}
+
 void read_structure(const Section& s, const rotor::RotorSpec& r, StructureSpec& spec) {
   spec.present = true;
   const double R = r.radius_m;
@@ -371,12 +419,20 @@ void read_structure(const Section& s, const rotor::RotorSpec& r, StructureSpec& 
   if (s.has("element_count") && !s.has("stations"))
     s.fail("element_count", "element_count only with 'stations' (elements are listed)");
   for (blade::BeamSection& e : b.elements) e.pitch_rad += collective;
+  read_structure_geometry(s, u, R, b);
   read_damage(s, r.num_blades, R, spec);
   s.finish();
 }
 
 void read_modes(const Section& s, ModesSpec& m) {
-  m.method = s.choice("method", {"finite_element"}, "finite_element");
+  m.method = s.choice("method", {"finite_element", "myklestad"}, "finite_element");
+  m.method_location = s.location(s.has("method") ? "method" : "");
+  if (m.method == "myklestad") {
+    m.stations = s.integer("stations", 2, 5000, 60);  // segments; each element gets >= 1
+    m.stations_location = s.location(s.has("stations") ? "stations" : "");
+  } else if (s.has("stations")) {
+    s.fail("stations", "'stations' only with method: myklestad (the number of segments)");
+  }
   m.count = s.integer("count", 1, 200, 10);
   if (s.has("select")) {
     const Section sel = s.section("select");

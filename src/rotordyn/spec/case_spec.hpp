@@ -87,7 +87,12 @@ struct StructureSpec {
 
 /// `modes:` — options of the `modes` analysis.
 struct ModesSpec {
-  std::string method = "finite_element";
+  std::string method = "finite_element";  ///< "finite_element" or "myklestad"
+  /// Myklestad only: number of transfer-matrix segments (stations − 1) over the blade.
+  int stations = 60;
+  /// Where `method` and `stations` were given (or the `modes` section), for errors the
+  /// analysis finds in the blade (e.g. δ3 with method myklestad).
+  SourceLocation method_location, stations_location;
   int count = 10;  ///< modes computed and reported per blade
   /// Modal-reduction selection: the lowest `select_count` modes, or those below
   /// `select_max_per_rev`, or the lowest n of each type (flap, lag, torsion, axial).

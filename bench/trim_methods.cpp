@@ -1,0 +1,202 @@
+// Trim-method study (issue 5 item 5; seed 000C §C.4, Figs 8 and 13 redone on rotordyn's
+// physics): every wind-tunnel trim method of docs/theory/trim.md on a grid of advance ratio,
+// thrust, shaft angle and blade configuration, reporting revolution-equivalents, wall time
+// and failures. Writes trim_methods_study.csv (and a summary on stdout); plot it with
+//   /usr/bin/python3 tools/plot_trim_methods.py trim_methods_study.csv
+//
+//   trim_methods [--quick] [--blade NAME] [--out FILE]
+//
+// Grid (full): μ = 0, 0.05, …, 0.5; C_T/σ = 0.06, 0.10; α_s = −3°, +3°; blades: articulated
+// flap (aerodynamically damped), flap–lag–torsion with a lag damper of 10 % critical
+// (articulated, ν_ζ = 0.3), "hingeless" (ν_β = 1.12, ν_ζ = 0.7) with 1 % and with 0.1 % lag
+// damping. --quick: μ = 0, 0.25, 0.5, one thrust and shaft angle.
+// A "physical trim" is one that at least one method converged to; a method's failure rate is
+// counted over those cases.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "rotordyn/airfoil/linear_airfoil.hpp"
+#include "rotordyn/core/error.hpp"
+#include "rotordyn/rotor/rotor.hpp"
+#include "rotordyn/trim/first_harmonic.hpp"
+#include "rotordyn/trim/trim.hpp"
+
+namespace {
+
+using namespace rotordyn;
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kRho = 1.225;
+
+struct Blade {
+  std::string name;
+  bool flap_lag_torsion = false;
+  double nu_flap = 1.04, nu_lag = 0.3, lag_damping_ratio = 0.0;
+};
+
+// Seed 004-like rotor (N = 4, σ = 0.1, γ = 8, a = 2π, C_d0 = 0.0079, R = 5 m, ΩR = 200 m/s),
+// linear lift, uniform momentum inflow, 24 × 36 stations.
+rotor::RotorSpec spec_of(const Blade& b) {
+  rotor::RotorSpec s;
+  s.num_blades = 4;
+  s.radius_m = 5.0;
+  s.rotor_speed_rad_s = 40.0;
+  s.chord_root_m = 0.1 * kPi * 5.0 / 4.0;
+  s.linear_twist_rad = -8.0 * kDeg;
+  airfoil::LinearAirfoilParams p;
+  p.lift_slope_per_rad = 2.0 * kPi;
+  p.cd0 = 0.0079;
+  s.airfoils = airfoil::SpanwiseAirfoils(std::make_shared<airfoil::LinearAirfoil>(p));
+  s.mass_input = rotor::MassInput::kLockNumber;
+  s.lock_number = 8.0;
+  s.lock_density_kg_m3 = kRho;
+  s.hinge_offset_m = 0.25;
+  s.flap_frequency_per_rev = b.nu_flap;
+  s.inflow_model = rotor::InflowModel::kUniformMomentum;
+  s.aero.radial_stations = 24;
+  s.aero.azimuth_steps = 36;
+  if (b.flap_lag_torsion) {
+    s.blade_model = rotor::BladeModel::kRigidFlapLagTorsion;
+    s.lag_frequency_per_rev = b.nu_lag;
+    s.pitch_frequency_per_rev = 4.0;
+    s.pitch_inertia_kg_m2 = 0.05;
+    // ζ = C_ζ / (2 I_b Ω ν_ζ) for the lag equation I ζ'' + (C_ζ/Ω) ζ' + I ν_ζ² ζ (rigid-blade.md).
+    const rotor::RotorModel probe(s);
+    s.lag_damper_Nms_rad =
+        2.0 * b.lag_damping_ratio * probe.hinge_inertia().flap_inertia_kg_m2 * 40.0 * b.nu_lag;
+  }
+  return s;
+}
+
+struct Method {
+  std::string name, trim_method;
+  rotor::ResponseMethod response;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  std::string out = "trim_methods_study.csv";
+  std::string only;  // --blade NAME: one configuration only
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--quick") {
+      quick = true;
+    } else if (a == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else if (a == "--blade" && i + 1 < argc) {
+      only = argv[++i];
+    } else {
+      std::fprintf(stderr, "usage: trim_methods [--quick] [--blade NAME] [--out FILE]\n");
+      return 2;
+    }
+  }
+  const std::vector<Blade> blades = {{"articulated-flap", false, 1.04, 0.0, 0.0},
+                                     {"lag-damper-10pct", true, 1.04, 0.3, 0.10},
+                                     {"hingeless-1pct", true, 1.12, 0.7, 0.01},
+                                     {"hingeless-0.1pct", true, 1.12, 0.7, 0.001}};
+  const std::vector<Method> methods = {
+      {"conventional", "newton-broyden", rotor::ResponseMethod::kTimeIntegration},
+      {"sequential-shooting", "newton-broyden", rotor::ResponseMethod::kShooting},
+      {"parallel-shooting", "parallel-shooting", rotor::ResponseMethod::kHarmonicBalance},
+      {"harmonic-balance", "harmonic-balance", rotor::ResponseMethod::kHarmonicBalance},
+      {"autopilot", "autopilot", rotor::ResponseMethod::kTimeIntegration},
+      {"newton-broyden", "newton-broyden", rotor::ResponseMethod::kHarmonicBalance}};
+  std::vector<double> mus, thrusts = {0.06, 0.10}, alphas = {-3.0 * kDeg, 3.0 * kDeg};
+  for (int k = 0; k <= 10; ++k) mus.push_back(0.05 * k);
+  if (quick) {
+    mus = {0.0, 0.25, 0.5};
+    thrusts = {0.08};
+    alphas = {2.0 * kDeg};
+  }
+  std::ofstream csv(out);
+  csv << "blade [-],mu [-],CT_over_sigma [-],alpha_shaft [deg],method [-],converged [-],"
+         "iterations [-],revolution_equivalents [-],wall_time [ms],theta0 [deg]\n";
+  std::map<std::string, int> fails, runs;
+  std::map<std::string, double> rev_sum;
+  int physical = 0;
+  for (const Blade& b : blades) {
+    if (!only.empty() && b.name != only) continue;
+    const rotor::RotorSpec spec = spec_of(b);
+    const rotor::RotorModel model(spec);
+    for (double mu : mus)
+      for (double ct : thrusts)
+        for (double alpha : alphas) {
+          trim::WindTunnelTrimSpec w;
+          w.operating_point.airspeed_m_s = mu * model.tip_speed_m_s() / std::cos(alpha);
+          w.operating_point.alpha_shaft_rad = alpha;
+          w.operating_point.density_kg_m3 = kRho;
+          w.radius_m = model.radius_m();
+          w.tip_speed_m_s = model.tip_speed_m_s();
+          w.thrust_target = trim::ThrustTarget::kCTOverSigma;
+          w.thrust_value = ct;
+          w.solidity = model.solidity();
+          std::vector<std::pair<const Method*, trim::TrimResult>> results;
+          std::vector<double> revs, wall;
+          for (const Method& m : methods) {
+            rotor::ResponseOptions ro;
+            ro.method = m.response;
+            rotor::Workspace ws(model);
+            const trim::RotorEvaluator ev = [&](const rotor::OperatingPoint& op,
+                                                const rotor::Controls& c) {
+              return rotor::evaluate(model, op, c, ro, ws);
+            };
+            const trim::CoupledTrimSolver cp = [&](const rotor::OperatingPoint& op,
+                                                   const rotor::Controls& c0,
+                                                   const rotor::CoupledTrimTargets& t) {
+              return rotor::solve_coupled_trim(model, op, c0, t, ro, ws);
+            };
+            trim::TrimOptions o;
+            o.method = m.trim_method;
+            o.approximation = trim::first_harmonic_approximation(model, kRho, 340.294);
+            const auto t0 = std::chrono::steady_clock::now();
+            trim::TrimResult r;
+            try {
+              r = trim::trim_wind_tunnel(ev, w, o, cp);
+            } catch (const std::exception& e) {  // reported as a failure, never silent
+              r.converged = false;
+              r.message = e.what();
+            }
+            wall.push_back(
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                    .count());
+            revs.push_back(static_cast<double>(ws.azimuth_evaluations()) /
+                           (4.0 * 10.0 * model.azimuth_steps()));
+            results.emplace_back(&m, r);
+          }
+          bool any = false;
+          for (const auto& [m, r] : results) any = any || r.converged;
+          physical += any ? 1 : 0;
+          for (std::size_t k = 0; k < results.size(); ++k) {
+            const auto& [m, r] = results[k];
+            csv << fmt::format("{},{:.2f},{:.3f},{:.1f},{},{},{},{:.3f},{:.3f},{:.6f}\n", b.name,
+                               mu, ct, alpha / kDeg, m->name, r.converged ? 1 : 0, r.iterations,
+                               revs[k], wall[k], r.controls.theta0_rad / kDeg);
+            if (!any) continue;
+            ++runs[m->name];
+            if (!r.converged) ++fails[m->name];
+            rev_sum[m->name] += revs[k];
+          }
+          std::fprintf(stderr, "  %s mu %.2f CT/s %.2f alpha %+.0f: done\n", b.name.c_str(), mu, ct,
+                       alpha / kDeg);
+        }
+  }
+  std::printf("%d cases with a physical trim\n%-20s %8s %10s %14s\n", physical, "method",
+              "failures", "failure %", "mean rev-eq");
+  for (const Method& m : methods) {
+    const int n = runs[m.name];
+    std::printf("%-20s %8d %9.1f%% %14.2f\n", m.name.c_str(), fails[m.name],
+                n > 0 ? 100.0 * fails[m.name] / n : 0.0, n > 0 ? rev_sum[m.name] / n : 0.0);
+  }
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
