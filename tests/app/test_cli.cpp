@@ -14,55 +14,21 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include "cli_test_util.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Runs the program with `args` (already shell-quoted where needed) from the source dir.
-RunResult run(const std::string& args) {
-  static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() / ("rotordyn_cli_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const fs::path out = dir / ("out" + std::to_string(counter));
-  const fs::path err = dir / ("err" + std::to_string(counter++));
-  const std::string cmd = std::string("cd ") + ROTORDYN_SOURCE_DIR + " && " + ROTORDYN_BINARY +
-                          " " + args + " >" + out.string() + " 2>" + err.string();
-  const int raw = std::system(cmd.c_str());
-  RunResult r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("rotordyn_cli_" + std::to_string(getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
-
-nlohmann::json results(const fs::path& dir) {
-  std::ifstream in(dir / "results.json");
-  return nlohmann::json::parse(in);
-}
+using rotordyn::cli_test::results;
+using rotordyn::cli_test::run;
+using rotordyn::cli_test::RunResult;
+using rotordyn::cli_test::scratch;
+using rotordyn::cli_test::slurp;
+using rotordyn::cli_test::work_dir;
 
 fs::path write_case(const std::string& name, const std::string& text) {
-  const fs::path p =
-      fs::temp_directory_path() / ("rotordyn_cli_" + std::to_string(getpid())) / name;
+  const fs::path p = work_dir() / name;
   fs::create_directories(p.parent_path());
   std::ofstream(p) << text;
   return p;

@@ -17,47 +17,17 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include "cli_test_util.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path work_dir() {
-  return fs::temp_directory_path() / ("rotordyn_myklestad_" + std::to_string(getpid()));
-}
-
-RunResult run(const std::string& args) {
-  static int counter = 0;
-  fs::create_directories(work_dir());
-  const fs::path out = work_dir() / ("out" + std::to_string(counter));
-  const fs::path err = work_dir() / ("err" + std::to_string(counter++));
-  const std::string cmd = std::string("cd ") + ROTORDYN_SOURCE_DIR + " && " + ROTORDYN_BINARY +
-                          " " + args + " >" + out.string() + " 2>" + err.string();
-  const int raw = std::system(cmd.c_str());
-  RunResult r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = work_dir() / name;
-  fs::remove_all(p);
-  return p;
-}
+using rotordyn::cli_test::run;
+using rotordyn::cli_test::RunResult;
+using rotordyn::cli_test::scratch;
+using rotordyn::cli_test::slurp;
+using rotordyn::cli_test::work_dir;
 
 fs::path write_case(const std::string& name, const std::string& text) {
   const fs::path p = work_dir() / name;

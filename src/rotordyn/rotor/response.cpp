@@ -259,6 +259,20 @@ void check_controls(const Controls& c) {
       throw InputError({{}, 0, 0, "controls"}, "finite blade pitch controls below 1 rad");
 }
 
+// The aerodynamic context of a response or trim at inflow λ_i and controls `c`.
+AeroContext base_context(const Flow& fl, double lam_i, const OperatingPoint& op, const Controls& c,
+                         const ResponseOptions& opt) {
+  AeroContext base;
+  base.mu = fl.mu;
+  base.lambda_c = fl.lambda_c;
+  base.lambda_i0 = lam_i;
+  base.density = op.density_kg_m3;
+  base.sound_speed = op.speed_of_sound_m_s;
+  base.controls = c;
+  base.hub = &opt.hub_motion;
+  return base;
+}
+
 // Effective linear twist for the closed-form seed.
 double seed_twist(const RotorSpec& sp) {
   if (sp.twist_table.empty()) return sp.linear_twist_rad;
@@ -810,14 +824,7 @@ RotorResponse solve(const RotorModel& model, const OperatingPoint& op, const Con
   Solved s;
   bool inflow_ok = sp.inflow_model == InflowModel::kPrescribed;
   int inflow_it = 0, newton = 0;
-  AeroContext base;
-  base.mu = fl.mu;
-  base.lambda_c = fl.lambda_c;
-  base.lambda_i0 = lam_i;
-  base.density = op.density_kg_m3;
-  base.sound_speed = op.speed_of_sound_m_s;
-  base.controls = c;
-  base.hub = &opt.hub_motion;
+  AeroContext base = base_context(fl, lam_i, op, c, opt);
   if (opt.method == ResponseMethod::kHarmonicBalance) {
     // Inflow and blade motion in one Newton iteration (constrained harmonic balance).
     const CoupledBlade sys(model, base, rhoA_VR2, &w.azimuth_evaluations);
@@ -1108,14 +1115,7 @@ CoupledTrimOutcome parallel_shooting_trim(const RotorModel& model, const Operati
   double lam_i = sp.inflow_model == InflowModel::kPrescribed
                      ? sp.prescribed_lambda_i
                      : estimate_lambda_i(model, initial, fl, mo);
-  AeroContext base;
-  base.mu = fl.mu;
-  base.lambda_c = fl.lambda_c;
-  base.lambda_i0 = lam_i;
-  base.density = op.density_kg_m3;
-  base.sound_speed = op.speed_of_sound_m_s;
-  base.controls = initial;
-  base.hub = &opt.hub_motion;
+  AeroContext base = base_context(fl, lam_i, op, initial, opt);
   const long before = w.azimuth_evaluations;
   const CoupledBlade sys(model, base, rhoA_VR2, &w.azimuth_evaluations, &targets,
                          opt.tolerance / targets.tolerance);
@@ -1196,14 +1196,7 @@ CoupledTrimOutcome solve_coupled_trim(const RotorModel& model, const OperatingPo
   const periodic::FourierSeries seed =
       warm ? w.warm_series : closed_form_seed(model, op, initial, fl.mu, fl.lambda_c + lam_i, H);
 
-  AeroContext base;
-  base.mu = fl.mu;
-  base.lambda_c = fl.lambda_c;
-  base.lambda_i0 = lam_i;
-  base.density = op.density_kg_m3;
-  base.sound_speed = op.speed_of_sound_m_s;
-  base.controls = initial;
-  base.hub = &opt.hub_motion;
+  AeroContext base = base_context(fl, lam_i, op, initial, opt);
   const long evaluations_before = w.azimuth_evaluations;
   // Trim rows are scaled so that |row| ≤ HB tolerance ⇔ |r_k|/scale_k ≤ trim tolerance.
   const CoupledBlade sys(model, base, rhoA_VR2, &w.azimuth_evaluations, &targets,
