@@ -218,16 +218,10 @@ int main(int argc, char** argv) {
                 const rotor::RotorResponse resp =
                     rotor::solve_response(model, w.operating_point, r.controls, ro, ws);
                 if (resp.converged) {
-                  // The integrated monodromy about a harmonic-balance response can fail to
-                  // converge (flag false; e.g. lag damper μ = 0.15: error estimate 168 and a
-                  // spurious +0.35/rev); then Hsu's method (52 steps, seed 004) is recorded.
-                  periodic::FloquetOptions fo;
-                  rotor::BladeStability st =
-                      rotor::blade_stability(model, w.operating_point, r.controls, resp, ro, fo);
-                  if (!st.floquet.converged) {
-                    fo.method = periodic::FloquetMethod::kHsu;
-                    st = rotor::blade_stability(model, w.operating_point, r.controls, resp, ro, fo);
-                  }
+                  // rotor::blade_stability falls back to Hsu's method where the integrated
+                  // monodromy does not converge (non-smooth A(ψ); docs/theory/floquet.md).
+                  const rotor::BladeStability st =
+                      rotor::blade_stability(model, w.operating_point, r.controls, resp, ro, {});
                   max_decay = st.floquet.max_decay_rate;
                 }
               } catch (const std::exception& e) {

@@ -100,3 +100,111 @@ TEST(BladeStability, ForwardFlightMatchesClassicalPeriodicFlapEquation) {
 
 }  // namespace
 }  // namespace rotordyn::rotor
+
+namespace rotordyn::rotor {
+namespace {
+
+// The study's flap–lag–torsion blade with a 10 % lag damper (tests/trim/study_rotor.hpp; docs/
+// theory/trim.md, "The method study") at μ = 0.15, α_s = +3°: reverse flow reaches stations up
+// to x = 0.15, where U_T changes sign twice a revolution, so A(ψ) jumps there and the extrapolated
+// integrator's error estimate stalls (docs/theory/floquet.md, "Rotor blade stability").
+// Reference independent of the Floquet code: two RK4-marched trajectories of the NONLINEAR blade
+// from the periodic state ± ε e_k; their difference δ decays by the least-stable multiplier's
+// modulus per revolution once the other modes have died out (power iteration on the flow map),
+// so Re η_max = ln(|δ_k+1| / |δ_k|) / 2π (Floquet: λ = e^{2πη}; Nayfeh & Mook, Nonlinear
+// Oscillations §3.4).
+TEST(BladeStability, NonSmoothAirloadsFallBackToHsuAndMatchThePerturbationDecay) {
+  RotorSpec spec;
+  {
+    constexpr double kPi = std::numbers::pi;
+    spec.num_blades = 4;
+    spec.radius_m = 5.0;
+    spec.rotor_speed_rad_s = 40.0;
+    spec.chord_root_m = 0.1 * kPi * 5.0 / 4.0;
+    spec.linear_twist_rad = -8.0 * kPi / 180.0;
+    airfoil::LinearAirfoilParams p;
+    p.lift_slope_per_rad = 2.0 * kPi;
+    p.cd0 = 0.0079;
+    spec.airfoils = airfoil::SpanwiseAirfoils(std::make_shared<airfoil::LinearAirfoil>(p));
+    spec.mass_input = MassInput::kLockNumber;
+    spec.lock_number = 8.0;
+    spec.lock_density_kg_m3 = 1.225;
+    spec.hinge_offset_m = 0.25;
+    spec.flap_frequency_per_rev = 1.04;
+    spec.inflow_model = InflowModel::kUniformMomentum;
+    spec.aero.radial_stations = 24;
+    spec.aero.azimuth_steps = 36;
+    spec.blade_model = BladeModel::kRigidFlapLagTorsion;
+    spec.lag_frequency_per_rev = 0.3;
+    spec.pitch_frequency_per_rev = 4.0;
+    spec.pitch_inertia_kg_m2 = 0.05;
+    const RotorModel probe(spec);
+    spec.lag_damper_Nms_rad = 2.0 * 0.1 * probe.hinge_inertia().flap_inertia_kg_m2 * 40.0 * 0.3;
+    spec.pitch_damper_Nms_rad = 2.0 * 0.02 * spec.pitch_inertia_kg_m2 * 40.0 * 4.0;
+  }
+  const RotorModel model(spec);
+  OperatingPoint op;
+  op.alpha_shaft_rad = 3.0 * std::numbers::pi / 180.0;
+  op.airspeed_m_s = 0.15 * model.tip_speed_m_s() / std::cos(op.alpha_shaft_rad);
+  const Controls controls{0.135, 0.01, -0.045};
+  const ResponseOptions options;  // harmonic balance
+  Workspace ws(model);
+  const RotorResponse response = solve_response(model, op, controls, options, ws);
+  ASSERT_TRUE(response.converged);
+  const BladeStability st = blade_stability(model, op, controls, response, options, {});
+  std::printf(
+      "integrated error estimate %.3e; fallback %d, Hsu %d steps, change %.2e, "
+      "max Re eta %.6f/rev\n",
+      st.integrated_error_estimate, st.hsu_fallback, st.floquet.steps, st.floquet.error_estimate,
+      st.floquet.max_decay_rate);
+  EXPECT_TRUE(st.hsu_fallback);  // the integrated monodromy does not converge here
+  EXPECT_TRUE(st.floquet.converged);
+  EXPECT_LE(st.floquet.error_estimate, kHsuFallbackTolerance);
+
+  // Perturbation decay of the nonlinear blade (RK4, 360 steps/rev).
+  const BladeSystem sys(model, op, controls, response.lambda_i, options.hub_motion);
+  const int n = model.num_dofs(), m = 2 * n;
+  Eigen::VectorXd x0(m);
+  for (int k = 0; k < n; ++k) {
+    double q = 0.0, qd = 0.0;
+    for (const Harmonic& h : response.dof_harmonics[static_cast<std::size_t>(k)]) {
+      q += h.cos;  // ψ = 0: cos nψ = 1, sin nψ = 0
+      qd += h.n * h.sin;
+    }
+    x0[k] = q;
+    x0[n + k] = qd;
+  }
+  const double eps = 1e-5;
+  Eigen::VectorXd xp = x0, xm = x0;
+  xp.array() += eps;
+  xm.array() -= eps;
+  const int steps = 360;
+  const double dpsi = 2.0 * std::numbers::pi / steps;
+  Eigen::VectorXd k1(m), k2(m), k3(m), k4(m);
+  // The least-stable mode is the lag pair at ≈ 0.3/rev: |δ| beats with its period (≈ 3.3 rev),
+  // so the decay is read from the envelope, the maximum of |δ(ψ)| over all RK4 steps of a
+  // 10-revolution window (three beat periods), in revolutions 20–30 and 50–60.
+  double window_max[2] = {0.0, 0.0};
+  for (int j = 0; j < 60 * steps; ++j) {
+    const double psi = (j % steps) * dpsi;
+    for (Eigen::VectorXd* x : {&xp, &xm}) {
+      sys.derivative(psi, *x, k1);
+      sys.derivative(psi + 0.5 * dpsi, *x + 0.5 * dpsi * k1, k2);
+      sys.derivative(psi + 0.5 * dpsi, *x + 0.5 * dpsi * k2, k3);
+      sys.derivative(psi + dpsi, *x + dpsi * k3, k4);
+      *x += dpsi / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    const int rev = j / steps;
+    const double d = (xp - xm).norm();
+    if (rev >= 20 && rev < 30) window_max[0] = std::max(window_max[0], d);
+    if (rev >= 50) window_max[1] = std::max(window_max[1], d);
+  }
+  const double rate = std::log(window_max[1] / window_max[0]) / (30.0 * 2.0 * std::numbers::pi);
+  // Reference accuracy: the envelope of a 10-revolution window (measured 1.5e-4/rev apart).
+  std::printf("perturbation decay %.6f/rev, Floquet (Hsu fallback) %.6f/rev\n", rate,
+              st.floquet.max_decay_rate);
+  EXPECT_NEAR(st.floquet.max_decay_rate, rate, 5e-4);
+}
+
+}  // namespace
+}  // namespace rotordyn::rotor

@@ -1,6 +1,10 @@
 // Blade stability about a periodic response (docs/theory/floquet.md).
 #include "rotordyn/rotor/stability.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -41,6 +45,47 @@ BladeStability blade_stability(const RotorModel& model, const OperatingPoint& op
   }
   BladeStability out;
   out.floquet = periodic::floquet_stability(system, series, fo);
+  if (fo.method == periodic::FloquetMethod::kIntegrated && !out.floquet.converged) {
+    // The blade-element A(ψ) is only piecewise smooth (a station's U_T changing sign switches
+    // the section model), so the extrapolation's error estimate stalls or grows. Hsu's method
+    // converges on such A (first order at the jumps): double its steps until the multipliers
+    // settle.
+    out.hsu_fallback = true;
+    out.integrated_error_estimate = out.floquet.error_estimate;
+    periodic::FloquetOptions h = fo;
+    h.method = periodic::FloquetMethod::kHsu;
+    h.hsu.series_order = 0;
+    h.hsu.sampling = periodic::HsuSampling::kMidpoint;
+    h.samples = 0;
+    h.hsu.steps = 52;
+    periodic::StabilityResult previous = periodic::floquet_stability(system, series, h);
+    double last_change = std::numeric_limits<double>::infinity();
+    for (;;) {
+      h.hsu.steps *= 2;
+      periodic::StabilityResult next = periodic::floquet_stability(system, series, h);
+      // Change of each exponent, |Δλ| / (2π|λ|) per rev (λ = e^{2πη}), to the nearest previous
+      // multiplier; modes decaying 1000× faster than the least stable one are not held to it.
+      double largest = 0.0;
+      for (const periodic::FloquetMode& a : next.modes)
+        largest = std::max(largest, std::abs(a.multiplier));
+      double change = 0.0;
+      for (const periodic::FloquetMode& a : next.modes) {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const periodic::FloquetMode& b : previous.modes)
+          nearest = std::min(nearest, std::abs(a.multiplier - b.multiplier));
+        change = std::max(change, nearest / (2.0 * std::numbers::pi *
+                                             std::max(std::abs(a.multiplier), 1e-3 * largest)));
+      }
+      // Convergence at the jumps is first order and erratic (the jump's place in its step
+      // changes with N): two successive changes must meet the tolerance.
+      next.error_estimate = std::max(change, last_change);
+      next.converged = next.error_estimate <= kHsuFallbackTolerance;
+      last_change = change;
+      previous = std::move(next);
+      if (previous.converged || 2 * h.hsu.steps > kHsuFallbackMaxSteps) break;
+    }
+    out.floquet = std::move(previous);
+  }
   out.time_invariant = response.mu == 0.0 && options.hub_motion.z_m.empty();
   if (out.time_invariant) {
     Eigen::MatrixXd A(2 * n, 2 * n);
