@@ -31,7 +31,7 @@ rotor:
   radius: "17.5 ft"
   speed: "387 rpm"
   rotation: cw
-  solidity: 0.064
+  chord: "1.17 ft"          # Table 1 (solidity 3c/(pi R) = 0.0638; Table 1 rounds it to 0.064)
   root_cutout_r: 0.10
   airfoil:                 # OA209 tables are not in the seed: linear, deck lift slope
     model: linear

@@ -368,6 +368,11 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
   if (has_analysis(s, "modes")) out.modes = run_modes(s, progress);
   if (!has_analysis(s, "trim") && !has_analysis(s, "response") && !has_analysis(s, "stability"))
     return out;
+  if (s.aeroelastic.present) {  // the elastic-blade rotor (read_case refuses `stability`)
+    out.aeroelastic = run_aeroelastic_case(s, progress);
+    out.converged = out.aeroelastic->converged;
+    return out;
+  }
   out.rotor_ran = true;
   const rotor::RotorModel model(s.rotor);
   rotor::Workspace workspace(model);
@@ -498,6 +503,7 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
     return;
   }
   if (!o.modes.empty()) record_modes(s, o, dir);
+  if (o.aeroelastic) record_aeroelastic_outcome(s, *o.aeroelastic, dir);
   if (!o.rotor_ran) return;
   const rotor::RotorResponse& r = o.response;
   if (!o.trim_comparison.empty()) {
@@ -545,6 +551,12 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
     }
     st["converged"] = b.floquet.converged;
     st["error_estimate"] = io::json_number(b.floquet.error_estimate);
+    if (b.hsu_fallback) {  // the integrated monodromy did not converge (rotor/stability.hpp)
+      st["hsu_fallback"] = {
+          {"steps", b.floquet.steps},
+          {"exponent_change_per_rev", io::json_number(b.floquet.error_estimate)},
+          {"integrated_error_estimate", io::json_number(b.integrated_error_estimate)}};
+    }
     st["stable"] = b.floquet.stable;
     st["max_real_per_rev"] = io::json_number(b.floquet.max_decay_rate);
     st["time_invariant"] = b.time_invariant;
@@ -808,6 +820,7 @@ void print_summary(const spec::CaseSpec& s, const CaseOutcome& o, std::ostream& 
                          b.selected[m] ? "selected" : "");
     }
   }
+  if (o.aeroelastic) print_aeroelastic_summary(s, *o.aeroelastic, out);
   if (!o.rotor_ran) return;
   if (o.trim) {
     const trim::TrimResult& t = *o.trim;

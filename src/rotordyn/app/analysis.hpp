@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rotordyn/app/aeroelastic_analysis.hpp"
 #include "rotordyn/app/flight_analysis.hpp"
 #include "rotordyn/blade/beam_modes.hpp"
 #include "rotordyn/blade/modal_analysis.hpp"
@@ -54,6 +55,7 @@ struct CaseOutcome {
   std::optional<rotor::BladeStability> stability;  ///< `stability` analysis, when asked for
   std::vector<TrimComparison> trim_comparison;     ///< `trim.compare`, in its order
   std::optional<FlightOutcome> flight;             ///< a flight-dynamics (`vehicle:`) case
+  std::optional<AeroelasticOutcome> aeroelastic;   ///< an elastic-rotor (`aeroelastic:`) case
 };
 
 /// Runs the analyses of `spec` (trim, response, modes). Progress on `progress` (may be null).

@@ -638,13 +638,20 @@ void read_inflow(const Section& s, rotor::RotorSpec& r) {
   s.finish();
 }
 
-void read_flight(const Section& s, const rotor::RotorSpec& r, bool free_flight, FlightSpec& f) {
+void read_flight(const Section& s, const rotor::RotorSpec& r, bool free_flight, bool propulsive,
+                 FlightSpec& f) {
   f.alpha_shaft_rad = s.angle("shaft_angle", Range::closed(-kPi / 2, kPi / 2), 0.0);
+  if (propulsive) {
+    f.flight_path_rad = s.angle("flight_path", Range::closed(-kPi / 6, kPi / 6), 0.0);
+  } else if (has_angle(s, "flight_path")) {
+    s.fail("flight_path", "a flight-path angle only with trim.type: propulsive");
+  }
   f.phi_shaft_rad = s.angle("shaft_roll", Range::closed(-kPi / 4, kPi / 4), 0.0);
   if (free_flight && (has_angle(s, "shaft_angle"))) {
-    s.fail("shaft_angle",
-           "no shaft angle in free-flight trim (it is an unknown); use "
-           "trim.initial.alpha_shaft for the starting value");
+    s.fail("shaft_angle", propulsive ? "no shaft angle in propulsive trim (alpha_s is one of its "
+                                       "unknowns, seed 002 Eq. 4)"
+                                     : "no shaft angle in free-flight trim (it is an unknown); use "
+                                       "trim.initial.alpha_shaft for the starting value");
   }
   const bool has_speed = s.has("speed"), has_mu = s.has("mu");
   at_most_one(s, has_speed, "speed", has_mu, "mu");
@@ -718,7 +725,7 @@ void read_controls(const Section& s, rotor::Controls& c) {
 
 void read_trim(const Section& s, const AtmosphereSpec& atm, const rotor::RotorSpec& r,
                TrimSpec& t) {
-  const std::string type = s.choice("type", {"wind-tunnel", "free-flight"});
+  const std::string type = s.choice("type", {"wind-tunnel", "free-flight", "propulsive"});
   t.kind = type == "wind-tunnel" ? TrimSpec::Kind::kWindTunnel : TrimSpec::Kind::kFreeFlight;
   t.options.method = s.choice("method",
                               {"auto", "newton-broyden", "harmonic-balance", "parallel-shooting",
@@ -831,6 +838,74 @@ namespace {
 
 // A flight-dynamics case (issue 7): `vehicle:` instead of `rotor:`. Each analysis needs the
 // ones before it in flight_analysis_names() that produce its input.
+// `aeroelastic:`, `damage:`, `helicopter:` and a propulsive `trim:` (docs/case-files.md). The
+// seed 002 damage of `damage.case` is added to the blade's structural modifiers, so the `modes`
+// analysis sees it too; its aerodynamic part is applied by the elastic rotor.
+void read_aeroelastic_sections(const Section& root, CaseSpec& c) {
+  const bool propulsive =
+      root.has("trim") && root.section("trim").choice(
+                              "type", {"wind-tunnel", "free-flight", "propulsive"}) == "propulsive";
+  if (!root.has("aeroelastic")) {
+    for (const char* key : {"damage", "helicopter"})
+      if (root.has(key))
+        root.fail(key, fmt::format("a '{}:' section only with an 'aeroelastic:' section (the "
+                                   "elastic-blade rotor)",
+                                   key));
+    if (propulsive)
+      root.section("trim").fail("type",
+                                "trim type 'propulsive' with an 'aeroelastic:' section (the "
+                                "coupled trim of the elastic rotor, seed 002)");
+    return;
+  }
+  if (!c.structure.present) {
+    root.section("rotor", true)
+        .fail("structure",
+              "a 'rotor.structure:' section (the elastic blade) for the 'aeroelastic:' model");
+  }
+  const double R = c.rotor.radius_m;
+  read_aeroelastic(root, c.rotor.num_blades, R, c.structure.blade.root_radius_m / R, c.aeroelastic);
+  if (propulsive) {
+    c.trim.kind = TrimSpec::Kind::kPropulsive;
+    const Section t = root.section("trim");
+    read_propulsive_trim(t, c.aeroelastic);  // starts from the rigid-flap trim (seed 002 step 1)
+    t.finish();
+    if (!root.has("helicopter"))
+      root.fail("helicopter",
+                "a 'helicopter:' section (weight, fuselage, hub position, tail_rotor) for "
+                "trim type 'propulsive'");
+    c.aeroelastic.helicopter = read_helicopter(root.section("helicopter"), R);
+  } else if (root.has("helicopter")) {
+    root.fail("helicopter", "a 'helicopter:' section only with trim type 'propulsive'");
+  }
+  const DamageCaseSpec& d = c.aeroelastic.damage;
+  if (d.active()) {
+    c.structure.modifiers.resize(static_cast<std::size_t>(c.rotor.num_blades));
+    c.structure.modifiers[static_cast<std::size_t>(d.blade - 1)].push_back(
+        blade::seed002_damage(R, d.outboard_fraction, d.centrifugal_mass));
+  }
+}
+
+// What the elastic rotor does not do (each refused with the key to change).
+void check_aeroelastic_case(const Section& root, const CaseSpec& c) {
+  if (std::find(c.analyses.begin(), c.analyses.end(), "stability") != c.analyses.end())
+    root.fail("analysis",
+              "no 'stability' analysis with 'aeroelastic:' (Floquet analysis is of the "
+              "rigid-blade model: remove the aeroelastic section or the analysis)");
+  if (c.trim.kind == TrimSpec::Kind::kFreeFlight)
+    root.section("trim").fail("type",
+                              "with 'aeroelastic:', trim type 'propulsive' (seed 002 coupled "
+                              "trim) or 'wind-tunnel'");
+  if (c.trim.kind == TrimSpec::Kind::kWindTunnel) {
+    const Section t = root.section("trim");
+    if (c.trim.moment_target != trim::MomentTarget::kZeroFlapping)
+      t.fail("moments", "'zero-flapping' for the elastic rotor's wind-tunnel trim");
+    if (c.trim.options.method != "auto" && c.trim.options.method != "newton-broyden")
+      t.fail("method", "'auto' or 'newton-broyden' for the elastic rotor's wind-tunnel trim");
+    if (!c.trim.compare.empty())
+      t.fail("compare", "no trim-method comparison with the elastic rotor (rigid rotor only)");
+  }
+}
+
 void read_flight_case(const Section& root, CaseSpec& c) {
   const auto& allowed = flight_analysis_names();
   if (c.analyses.empty()) c.analyses = {"trim"};
@@ -912,12 +987,16 @@ CaseSpec read_case(io::CaseFile& file) {
   read_stability(root.section("stability"), c.stability);
   read_aerodynamics(root.section("aerodynamics"), c.rotor.aero);
   read_inflow(root.section("inflow"), c.rotor);
-  if (root.has("trim")) read_trim(root.section("trim"), c.atmosphere, c.rotor, c.trim);
-  const bool free_flight = c.trim.kind == TrimSpec::Kind::kFreeFlight;
-  read_flight(root.section("flight"), c.rotor, free_flight, c.flight);
+  read_aeroelastic_sections(root, c);
+  const bool propulsive = c.trim.kind == TrimSpec::Kind::kPropulsive;
+  if (root.has("trim") && !propulsive)
+    read_trim(root.section("trim"), c.atmosphere, c.rotor, c.trim);
+  const bool free_flight = c.trim.kind == TrimSpec::Kind::kFreeFlight || propulsive;
+  read_flight(root.section("flight"), c.rotor, free_flight, propulsive, c.flight);
+  if (c.aeroelastic.present) check_aeroelastic_case(root, c);
   if (root.has("airframe"))
     read_airframe(root.section("airframe"), c.atmosphere, c.rotor, c.airframe);
-  if (free_flight && !c.airframe.present) {
+  if (c.trim.kind == TrimSpec::Kind::kFreeFlight && !c.airframe.present) {
     root.fail("airframe",
               "an 'airframe:' section (weight, drag_area, hub_height) for free-flight trim");
   }
@@ -927,6 +1006,10 @@ CaseSpec read_case(io::CaseFile& file) {
     controls.finish();
   }
   if (!root.has("trim") || !root.section("trim").has("initial")) c.trim.initial = c.controls;
+  if (c.aeroelastic.present && root.has("response"))
+    root.fail("response",
+              "no 'response:' section with 'aeroelastic:' (the elastic rotor's response options "
+              "are aeroelastic.response)");
   read_response(root.section("response"), c.response);
   if (c.trim.options.method == "harmonic-balance" &&
       c.response.method != rotor::ResponseMethod::kHarmonicBalance)

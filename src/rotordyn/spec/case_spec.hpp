@@ -15,6 +15,7 @@
 #include "rotordyn/blade/section_modifiers.hpp"
 #include "rotordyn/io/case_reader.hpp"
 #include "rotordyn/rotor/rotor.hpp"
+#include "rotordyn/spec/aeroelastic_spec.hpp"
 #include "rotordyn/spec/vehicle_spec.hpp"
 #include "rotordyn/trim/trim.hpp"
 
@@ -39,6 +40,7 @@ struct FlightSpec {
   double alpha_shaft_rad = 0.0;  ///< wind tunnel: given shaft angle, positive forward tilt
   double phi_shaft_rad = 0.0;    ///< wind tunnel: lateral shaft tilt
   double climb_speed_m_s = 0.0;  ///< axial flight (hover/climb/descent)
+  double flight_path_rad = 0.0;  ///< propulsive trim: flight-path angle θ_FP, climb positive
 };
 
 /// `airframe:` — what free-flight trim needs of the helicopter.
@@ -49,7 +51,9 @@ struct AirframeSpec {
 
 /// `trim:` — which trim and how.
 struct TrimSpec {
-  enum class Kind { kNone, kWindTunnel, kFreeFlight };
+  /// kPropulsive: the coupled trim of the elastic rotor and helicopter (seed 002 Eqs 2–6; its
+  /// options are in AeroelasticSpec::propulsive).
+  enum class Kind { kNone, kWindTunnel, kFreeFlight, kPropulsive };
   Kind kind = Kind::kNone;
   trim::ThrustTarget thrust_target = trim::ThrustTarget::kCTOverSigma;
   double thrust_value = 0.0;  ///< C_T or C_T/σ (a thrust in N is converted to C_T)
@@ -135,6 +139,9 @@ struct CaseSpec {
   StructureSpec structure;  ///< rotor.structure (present = false without one)
   ModesSpec modes;          ///< `modes:`
   StabilitySpec stability;  ///< `stability:`
+  /// `aeroelastic:` (elastic-blade rotor, issue 6), with `damage:`, `helicopter:` and the
+  /// propulsive trim options; present = false for the rigid-blade rotor.
+  AeroelasticSpec aeroelastic;
   /// A flight-dynamics case (`vehicle:` section, issue 7): then only `atmosphere`, `analyses`
   /// and this are set, and the analyses are those of flight_analysis_names().
   std::optional<VehicleCaseSpec> vehicle;

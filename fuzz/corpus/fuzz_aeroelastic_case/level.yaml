@@ -1,0 +1,4 @@
+extends: helicopter.yaml
+name: fuzz-level
+flight:
+  mu: 0.3
