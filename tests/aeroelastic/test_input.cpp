@@ -37,9 +37,6 @@ TEST(AeroelasticInput, BeamThatDoesNotReachTheTipIsRejected) {
 
 TEST(AeroelasticInput, UnsupportedOptionsAreRejected) {
   ElasticRotorSpec s = good_spec();
-  s.rotor.aero.noncirculatory = true;
-  EXPECT_THROW(ElasticRotor{s}, InputError);
-  s = good_spec();
   s.blades[0].beam.precone_rad = 0.02;
   EXPECT_THROW(ElasticRotor{s}, InputError);
   s = good_spec();

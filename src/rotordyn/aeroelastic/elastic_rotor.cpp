@@ -230,9 +230,6 @@ double dot(const Vec3& a, const Vec3& b) {
 
 ElasticRotor::ElasticRotor(ElasticRotorSpec spec) : spec_(std::move(spec)), rotor_(spec_.rotor) {
   const rotor::RotorSpec& rs = spec_.rotor;
-  if (rs.aero.noncirculatory)
-    bad("rotor.aero.noncirculatory",
-        "false: the elastic rotor has no apparent-mass (noncirculatory) terms yet");
   if (spec_.structural_gauss_points < 2 || spec_.structural_gauss_points > 12)
     bad("structural_gauss_points", "2 to 12 Gauss points per beam element");
   const std::size_t nb = spec_.blades.size();
@@ -287,10 +284,15 @@ FlowState make_flow_state(const ElasticRotor& rotor, const rotor::OperatingPoint
   return f;
 }
 
-BladeAzimuthLoads blade_azimuth_loads(const ElasticRotor& rotor, int k, const FlowState& flow,
-                                      double psi, const Eigen::VectorXd& q,
-                                      const Eigen::VectorXd& qd, const Eigen::VectorXd* qdd,
-                                      Eigen::MatrixXd* airloads) {
+namespace {
+
+// blade_azimuth_loads with the two uses of q'' apart: `qdd` (or nullptr) for the inertial root
+// loads, `qdd_aero` (or nullptr) for the apparent-mass part of the noncirculatory airloads
+// (nullptr: the loads hold only their q''-free part; M_a is filled either way).
+BladeAzimuthLoads azimuth_loads(const ElasticRotor& rotor, int k, const FlowState& flow, double psi,
+                                const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                const Eigen::VectorXd* qdd, const Eigen::VectorXd* qdd_aero,
+                                Eigen::MatrixXd* airloads) {
   const rotor::RotorModel& rm = rotor.rotor();
   const ModalBlade& B = rotor.blade(k);
   const double R = rm.radius_m(), Om = rm.omega_rad_s();
@@ -312,6 +314,23 @@ BladeAzimuthLoads blade_azimuth_loads(const ElasticRotor& rotor, int k, const Fl
 
   BladeAzimuthLoads out;
   out.generalized_force = Eigen::VectorXd::Zero(nm);
+  // Noncirculatory airloads ("Noncirculatory (apparent-mass) airloads"): control pitch rate
+  // θ_c' and θ_c'', the slope rate w_r' and, when given, the q'' parts w'', φ''.
+  const rotor::AeroOptions& ao = rm.spec().aero;
+  const bool nc = ao.noncirculatory;
+  double thc1 = 0.0, thc2 = 0.0, mass_fac = 0.0;
+  Eigen::VectorXd dwd, wdd_nc, phdd_nc;
+  Eigen::MatrixXd nc_xw, nc_xp;  // apparent-mass factors per station (Eq. A8)
+  if (nc) {
+    thc1 = -c.theta1c_rad * spsi + c.theta1s_rad * cpsi;
+    thc2 = -(c.theta1c_rad * cpsi + c.theta1s_rad * spsi);
+    mass_fac = std::numbers::pi * 0.25 * flow.density_kg_m3 * Om * Om * R;  // ρπ/4 Ω²R
+    dwd = B.dw * qd;
+    if (qdd_aero != nullptr) wdd_nc = B.w * *qdd_aero, phdd_nc = B.phi * *qdd_aero;
+    nc_xw.resize(Nr, nm);
+    nc_xp.resize(Nr, nm);
+  }
+  const auto& chord = rm.station_chord_m();
   Vec3 F, M;
   for (int i = 0; i < Nr; ++i) {
     const auto is = static_cast<std::size_t>(i);
@@ -331,9 +350,46 @@ BladeAzimuthLoads blade_azimuth_loads(const ElasticRotor& rotor, int k, const Fl
     const rotor::SectionAirloads sec =
         rotor::section_airloads(rm, i, {ut, up, ur}, theta, air, damage,
                                 damage != nullptr ? B.aero_damage_fraction[is] : 0.0);
-    const double fz = sec.fz_N_m, fx = sec.fx_N_m, fr = sec.fr_N_m;
+    double fz = sec.fz_N_m, fx = sec.fx_N_m;
+    const double fr = sec.fr_N_m;
+    double m_qc = sec.m_Nm_m;
+    if (nc) {
+      // Theodorsen's noncirculatory lift and moment about the quarter chord (a = −½), plunge
+      // h = −U_P (blade-element.md NC1–NC2), with (A2)–(A3): θ' = θ_c' + φ', θ'' = θ_c'' + φ'',
+      // U_P' = λ' + w''/R + μ (w_r' cos ψ − w_r sin ψ) (Eq. A7).
+      const double ch = chord[is];
+      const double ma = mass_fac * ch * ch;  // ρπ(c²/4)Ω²R [N/m per unit nondimensional accel.]
+      const double c4 = 0.25 * ch / R;       // (c/4)/R
+      const double lam_dot = flow.lambda_i * x * (-flow.kx * spsi + flow.ky * cpsi);
+      const double th1 = thc1 + phd(i);
+      double th2 = thc2, updot = lam_dot + flow.mu * (dwd(i) * cpsi - dw(i) * spsi);
+      if (qdd_aero != nullptr) th2 += phdd_nc(i), updot += wdd_nc(i) / R;
+      const double Lnc = ma * (ut * th1 - updot + c4 * th2);
+      const double Mnc = -ma * ch * (-0.25 * updot + 0.5 * ut * th1 + 0.375 * c4 * th2);
+      // Along the chord normal cos θ n̂ − sin θ ĉ (small angles: n̂ − θ ĉ), as the rigid rotor.
+      const double nz = ao.small_angles ? 1.0 : std::cos(theta);
+      const double nx = ao.small_angles ? theta : std::sin(theta);
+      fz += Lnc * nz;
+      fx += Lnc * nx;
+      m_qc += Mnc;
+      // M_a = −∂(Q/Ω²)/∂q'' (Eq. A8): U_P' ∋ w_m/R q_m'', θ'' ∋ φ_m q_m'', so ∂L_nc/∂q_m'' =
+      // ma(−w_m/R + (c/4R) φ_m), ∂M_nc/∂q_m'' = ma c(w_m/4R − (3c/32R) φ_m); a unit L_nc does
+      // the virtual work p_l = −(n_z w_r + n_x v_r) u_l + n_x v_l + n_z w_l + e_d n_z φ_l on
+      // mode l (A4 with F_z = n_z L, F_x = n_x L, M_ea ∋ e_d F_z), a unit M_nc φ_l. Hence
+      // M_a = −Σ dr/Ω² [p (∂L/∂q'')ᵀ + φ (∂M/∂q'')ᵀ] = −(Xwᵀ W + Xpᵀ Φ) over the stations.
+      const double drs = ws[is] * R / (Om * Om);
+      const double kw = -ma / R, kp = ma * c4, mw = 0.25 * ma * ch / R, mp = -0.375 * ma * ch * c4;
+      const double pu = -(nz * dw(i) + nx * dv(i)), pe = B.ac_offset_m(i) * nz;
+      for (int l = 0; l < nm; ++l) {
+        const double pl =
+            drs * (pu * B.u(i, l) + nx * B.v(i, l) + nz * B.w(i, l) + pe * B.phi(i, l));
+        const double fl = drs * B.phi(i, l);
+        nc_xw(i, l) = kw * pl + mw * fl;
+        nc_xp(i, l) = kp * pl + mp * fl;
+      }
+    }
     // Moment about the elastic axis: quarter-chord moment plus the normal force at e_d.
-    const double m_ea = sec.m_Nm_m + B.ac_offset_m(i) * fz;
+    const double m_ea = m_qc + B.ac_offset_m(i) * fz;
     if (airloads != nullptr) airloads->row(i) << fz, fx, fr, m_ea;
     // Section triad to first order in the slopes: ŝ = (1, −v_r, w_r), ĉ = (v_r, 1, 0),
     // n̂ = (−w_r, 0, 1) (the rotor's small-angle triad with β → w_r, ζ → v_r).
@@ -356,6 +412,9 @@ BladeAzimuthLoads blade_azimuth_loads(const ElasticRotor& rotor, int k, const Fl
     out.aerodynamic_power_W += dr * (dot(f, vel) + m_ea * Om * (s_hat.z + phd(i)));
   }
   out.generalized_force /= Om * Om;
+  if (nc)
+    out.apparent_mass =
+        -(nc_xw.transpose().lazyProduct(B.w) + nc_xp.transpose().lazyProduct(B.phi));
 
   if (qdd != nullptr) {
     // Inertial loads (force summation, notes 002 §1.8): −m a at the section c.g. with
@@ -417,6 +476,48 @@ BladeAzimuthLoads blade_azimuth_loads(const ElasticRotor& rotor, int k, const Fl
   return out;
 }
 
+// q'' of the modal equations (A1) into `qdd`: the explicit right-hand side, then, with
+// noncirculatory airloads, (I + M_a) q'' = rhs (Eq. A9).
+void accelerations(const ElasticRotor& rotor, int k, const FlowState& flow, double psi,
+                   const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                   Eigen::Ref<Eigen::VectorXd> qdd) {
+  const ModalBlade& B = rotor.blade(k);
+  const BladeAzimuthLoads l = azimuth_loads(rotor, k, flow, psi, q, qd, nullptr, nullptr, nullptr);
+  // q'' = Q/Ω² − (C/Ω) q' − 2 G q' − ν² q (mass-normalised modes).
+  qdd = l.generalized_force - B.damping * qd - 2.0 * B.coriolis * qd - B.stiffness * q;
+  if (rotor.spec().foreshortening) qdd += foreshortening_coriolis(B, q, qd);
+  if (rotor.spec().rotor.aero.noncirculatory) {
+    const int n = B.mode_count();
+    const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) + l.apparent_mass;
+    qdd = A.partialPivLu().solve(Eigen::VectorXd(qdd));
+  }
+}
+
+}  // namespace
+
+BladeAzimuthLoads blade_azimuth_loads(const ElasticRotor& rotor, int k, const FlowState& flow,
+                                      double psi, const Eigen::VectorXd& q,
+                                      const Eigen::VectorXd& qd, const Eigen::VectorXd* qdd,
+                                      Eigen::MatrixXd* airloads) {
+  if (qdd == nullptr && rotor.spec().rotor.aero.noncirculatory) {
+    // The apparent-mass airloads need q'': the one of the modal equations.
+    const Eigen::VectorXd a = modal_accelerations(rotor, k, flow, psi, q, qd);
+    return azimuth_loads(rotor, k, flow, psi, q, qd, nullptr, &a, airloads);
+  }
+  return azimuth_loads(rotor, k, flow, psi, q, qd, qdd, qdd, airloads);
+}
+
+Eigen::VectorXd modal_accelerations(const ElasticRotor& rotor, int k, const FlowState& flow,
+                                    double psi_blade_rad, const Eigen::VectorXd& q,
+                                    const Eigen::VectorXd& qd) {
+  const int n = rotor.blade(k).mode_count();
+  if (q.size() != n || qd.size() != n)
+    bad("q", "modal displacements and rates of size " + std::to_string(n));
+  Eigen::VectorXd qdd(n);
+  accelerations(rotor, k, flow, psi_blade_rad, q, qd, qdd);
+  return qdd;
+}
+
 ElasticBladeSystem::ElasticBladeSystem(const ElasticRotor& rotor, int blade, const FlowState& flow)
     : rotor_(&rotor), blade_(blade), flow_(flow) {
   (void)rotor.blade(blade);  // validates the index
@@ -432,12 +533,8 @@ void ElasticBladeSystem::derivative(double psi, const Eigen::Ref<const Eigen::Ve
   const ModalBlade& B = rotor_->blade(blade_);
   const int n = B.mode_count();
   const Eigen::VectorXd q = x.head(n), qd = x.tail(n);
-  const BladeAzimuthLoads l =
-      blade_azimuth_loads(*rotor_, blade_, flow_, psi + offset_, q, qd, nullptr);
-  // q'' = Q/Ω² − (C/Ω) q' − 2 G q' − ν² q (mass-normalised modes).
   xdot.head(n) = qd;
-  xdot.tail(n) = l.generalized_force - B.damping * qd - 2.0 * B.coriolis * qd - B.stiffness * q;
-  if (rotor_->spec().foreshortening) xdot.tail(n) += foreshortening_coriolis(B, q, qd);
+  accelerations(*rotor_, blade_, flow_, psi + offset_, q, qd, xdot.tail(n));
 }
 
 Eigen::VectorXd foreshortening_coriolis(const ModalBlade& B, const Eigen::VectorXd& q,

@@ -141,17 +141,31 @@ struct BladeAzimuthLoads {
   rotor::BladeRootLoads root;         ///< loads the blade exerts on the hub at the rotor centre
   double aerodynamic_power_W = 0.0;   ///< power of the airloads on the moving blade (inertial)
   double thrust_N = 0.0;              ///< Σ F_z dr (blade-element thrust of this blade)
+  /// Noncirculatory airloads on (AeroOptions::noncirculatory): the modal apparent mass
+  /// M_a = −∂(Q/Ω²)/∂q'' (n × n); the modal equations are (I + M_a) q'' = rhs
+  /// (docs/theory/aeroelastic-rotor.md, "Noncirculatory (apparent-mass) airloads"). Empty when
+  /// off.
+  Eigen::MatrixXd apparent_mass;
 };
 
 /// Airloads (and, when qdd is given, inertial loads for `root`) of blade k at its own
 /// azimuth psi_blade_rad. q, qd: modal displacements and d/dψ; qdd: d²/dψ² or nullptr (then
-/// only generalized_force, aerodynamic_power_W and thrust_N are filled).
+/// only generalized_force, aerodynamic_power_W and thrust_N are filled). With noncirculatory
+/// airloads the loads hold the apparent-mass part −M_a q'' of the qdd given or, for nullptr,
+/// of the q'' of the modal equations (modal_accelerations).
 /// `airloads` (optional) receives per station {F_z, F_x, F_r, M_ea} [N/m, N m/m] in the
-/// section axes (blade_element conventions), Nr × 4.
+/// section axes (blade_element conventions), Nr × 4 (noncirculatory terms included).
 BladeAzimuthLoads blade_azimuth_loads(const ElasticRotor& rotor, int k, const FlowState& flow,
                                       double psi_blade_rad, const Eigen::VectorXd& q,
                                       const Eigen::VectorXd& qd, const Eigen::VectorXd* qdd,
                                       Eigen::MatrixXd* airloads = nullptr);
+
+/// q'' of blade k's modal equations at its own azimuth psi_blade_rad (what ElasticBladeSystem
+/// derivative() returns as the second half of x'): (I + M_a) q'' = Q/Ω² − (C/Ω) q' − 2G q' −
+/// ν² q (+ foreshortening Coriolis), M_a = 0 without noncirculatory airloads.
+Eigen::VectorXd modal_accelerations(const ElasticRotor& rotor, int k, const FlowState& flow,
+                                    double psi_blade_rad, const Eigen::VectorXd& q,
+                                    const Eigen::VectorXd& qd);
 
 /// Generalized Coriolis force of the foreshortening (ElasticRotorSpec::foreshortening) / Ω²,
 /// added to q'' in the modal equations (docs/theory/aeroelastic-rotor.md, Eq. A1b).
