@@ -206,12 +206,19 @@ int main(int argc, char** argv) {
             }
             bool any = false;
             for (const auto& [m, r] : results) any = any || r.converged;
-            // Floquet stability of the blade about the harmonic-balance trim (docs/theory/
-            // floquet.md, "Rotor blade stability"): max Re η per rev, > 0 = the trimmed periodic
-            // response is unstable, so no marching method can converge to it.
+            // Floquet stability of the blade about the harmonic-balance trim, or where it failed
+            // about the first converged trim of another method (docs/theory/floquet.md, "Rotor
+            // blade stability"): max Re η per rev, > 0 = the trimmed periodic response is
+            // unstable, so no marching method can converge to it.
             double max_decay = std::nan("");
-            for (const auto& [m, r] : results) {
-              if (m->name != "harmonic-balance" || !r.converged) continue;
+            std::vector<const trim::TrimResult*> order;
+            for (const auto& [m, r] : results)
+              if (m->name == "harmonic-balance" && r.converged) order.push_back(&r);
+            for (const auto& [m, r] : results)
+              if (r.converged) order.push_back(&r);
+            for (const trim::TrimResult* rp : order) {
+              const trim::TrimResult& r = *rp;
+              if (!std::isnan(max_decay)) break;
               try {
                 rotor::Workspace ws(model);
                 const rotor::ResponseOptions ro;

@@ -37,6 +37,9 @@ ElasticRotorSpec stiff_spec() {
   s.blades = {b};
   s.root_moments = RootMoments::kHingeReaction;
   s.foreshortening = false;
+  // The rigid rotor's blade has no section pitch inertia: without Eq. A10's propeller moment and
+  // pitch inertia of the control pitch (tested in test_pitch_inertia.cpp).
+  s.inertial_forcing = false;
   return s;
 }
 
@@ -181,9 +184,11 @@ TEST(AeroelasticNoncirculatory, ImplicitAccelerationsSatisfyTheModalEquations) {
   const Eigen::VectorXd qdd = xdot.tail(n);
   const BladeAzimuthLoads full = blade_azimuth_loads(r, 0, flow, psi, q, qd, &qdd);
   ASSERT_EQ(full.apparent_mass.rows(), n);
-  // Residual of q'' + (C/Ω) q' + 2G q' + ν² q − N_fs = Q(q, q', q'')/Ω² (Eq. A1).
+  // Residual of q'' + (C/Ω) q' + 2G q' + ν² q − N_fs − Q0 = Q(q, q', q'')/Ω² (Eqs A1, A10).
   const Eigen::VectorXd res = qdd + B.damping * qd + 2.0 * B.coriolis * qd + B.stiffness * q -
-                              foreshortening_coriolis(B, q, qd) - full.generalized_force;
+                              foreshortening_coriolis(B, q, qd) -
+                              undeformed_inertial_forcing(B, flow.controls, psi) -
+                              full.generalized_force;
   std::printf("|q''| %.4e, |M_a q''| %.4e, residual %.2e\n", qdd.norm(),
               (full.apparent_mass * qdd).norm(), res.norm());
   EXPECT_LT(res.norm(), 1e-12 * qdd.norm());
@@ -226,7 +231,9 @@ TEST(AeroelasticNoncirculatory, EnergyBalanceOverARevolution) {
   const ElasticRotorResponse s =
       solve_elastic_response(r, test::gazelle_flight(r, 0.09), test::gazelle_controls, o);
   ASSERT_TRUE(s.converged) << s.message;
-  const double balance = -s.aerodynamic_power_W + s.damper_power_W;
+  // − the power the prescribed control pitch puts into the twist (Eq. A10, aeroelastic-rotor.md
+  // §5).
+  const double balance = -s.aerodynamic_power_W + s.damper_power_W - s.pitch_inertia_power_W;
   std::printf("shaft power %.6f W, -aero + damper %.6f W (damper %.3f W), rel %.2e\n", s.power_W,
               balance, s.damper_power_W, std::abs(balance - s.power_W) / s.power_W);
   EXPECT_GT(s.damper_power_W, 0.0);

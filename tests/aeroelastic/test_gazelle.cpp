@@ -159,7 +159,9 @@ TEST(AeroelasticGazelle, DamagedBladeGivesLargeOnePerRevHubLoads) {
 // mean shaft power Ω Q (Q = −M_z from the summed root loads) equals minus the mean power of the
 // airloads on the moving blades plus the mean power dissipated in the dampers.
 void expect_energy_balance(const ElasticRotorResponse& s) {
-  const double balance = -s.aerodynamic_power_W + s.damper_power_W;
+  // − the power the prescribed control pitch puts into the twist (Eq. A10, aeroelastic-rotor.md
+  // §5).
+  const double balance = -s.aerodynamic_power_W + s.damper_power_W - s.pitch_inertia_power_W;
   std::printf("shaft power %.6f W, -aero + damper %.6f W (damper %.3f W), rel %.2e\n", s.power_W,
               balance, s.damper_power_W, std::abs(balance - s.power_W) / s.power_W);
   EXPECT_NEAR(s.power_W, balance, 1e-6 * std::abs(s.power_W));

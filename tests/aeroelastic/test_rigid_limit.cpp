@@ -25,6 +25,9 @@ ElasticRotorSpec stiff_spec(int flap_modes) {
   s.blades = {b};
   s.root_moments = RootMoments::kHingeReaction;
   s.foreshortening = false;  // the rigid model's small-angle kinematics have none
+  // The rigid rotor's blade has no section pitch inertia: without Eq. A10's propeller moment and
+  // pitch inertia of the control pitch (tested in test_pitch_inertia.cpp).
+  s.inertial_forcing = false;
   return s;
 }
 

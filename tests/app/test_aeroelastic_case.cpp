@@ -135,7 +135,7 @@ TEST(AeroelasticCase, DamageCasesGiveLargeOnePerRevHubLoadsOfDifferentShape) {
     EXPECT_GT(harmonic(d2, 1, c), 2.0 * harmonic(d1, 1, c)) << c;
   }
   // Shape: the 1/rev-to-3/rev ratio of the vertical force differs by more than 2x between the
-  // damage cases (measured 1.6 and 4.3).
+  // damage cases (measured 1.51 and 4.15).
   const double r1 = harmonic(d1, 1, "Fz") / harmonic(d1, 3, "Fz");
   const double r2 = harmonic(d2, 1, "Fz") / harmonic(d2, 3, "Fz");
   std::printf("Fz 1/rev : 3/rev  Damage 1 %.3f, Damage 2 %.3f\n", r1, r2);

@@ -289,6 +289,16 @@ namespace {
 // blade_azimuth_loads with the two uses of q'' apart: `qdd` (or nullptr) for the inertial root
 // loads, `qdd_aero` (or nullptr) for the apparent-mass part of the noncirculatory airloads
 // (nullptr: the loads hold only their q''-free part; M_a is filled either way).
+// Control pitch θ_c and its ψ-derivatives at the blade azimuth ψ.
+struct ControlPitch {
+  double theta = 0.0, rate = 0.0, accel = 0.0;
+};
+ControlPitch control_pitch(const rotor::Controls& c, double psi) {
+  const double cp = std::cos(psi), sp = std::sin(psi);
+  return {c.theta0_rad + c.theta1c_rad * cp + c.theta1s_rad * sp,
+          -c.theta1c_rad * sp + c.theta1s_rad * cp, -(c.theta1c_rad * cp + c.theta1s_rad * sp)};
+}
+
 BladeAzimuthLoads azimuth_loads(const ElasticRotor& rotor, int k, const FlowState& flow, double psi,
                                 const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                 const Eigen::VectorXd* qdd, const Eigen::VectorXd* qdd_aero,
@@ -426,6 +436,9 @@ BladeAzimuthLoads azimuth_loads(const ElasticRotor& rotor, int k, const FlowStat
                           pha = B.g_phi * *qdd;
     const double Om2 = Om * Om;
     const bool fs = rotor.spec().foreshortening;
+    // With inertial_forcing (Eq. A10): the control pitch θ_c in the propeller moment, θ_c'' in
+    // the pitch inertia.
+    const ControlPitch tc = rotor.spec().inertial_forcing ? control_pitch(c, psi) : ControlPitch{};
     for (int g = 0; g < static_cast<int>(B.g_radius_m.size()); ++g) {
       // Foreshortening (when on): u_F = −½ qᵀSq, u_F' = −qᵀSq', u_F'' = −qᵀSq'' − q'ᵀSq'.
       double uf = 0.0, ufd = 0.0, ufa = 0.0;
@@ -442,10 +455,10 @@ BladeAzimuthLoads azimuth_loads(const ElasticRotor& rotor, int k, const FlowStat
       const double mdr = B.g_mass_kg_m(g) * B.g_weight_m(g);
       const Vec3 f{-mdr * a.x, -mdr * a.y, -mdr * a.z};
       const Vec3 pxf = cross(p, f);
-      const double al = B.g_pitch_rad(g) + gph(g);
-      const double mx =
-          -B.g_weight_m(g) * Om2 *
-          (B.g_inertia_cg_kg_m(g) * pha(g) + B.g_propeller_kg_m(g) * std::sin(al) * std::cos(al));
+      const double al = B.g_pitch_rad(g) + tc.theta + gph(g);
+      const double mx = -B.g_weight_m(g) * Om2 *
+                        (B.g_inertia_cg_kg_m(g) * (pha(g) + tc.accel) +
+                         B.g_propeller_kg_m(g) * std::sin(al) * std::cos(al));
       F.x += f.x, F.y += f.y, F.z += f.z;
       M.x += pxf.x + mx, M.y += pxf.y, M.z += pxf.z;
     }
@@ -476,6 +489,25 @@ BladeAzimuthLoads azimuth_loads(const ElasticRotor& rotor, int k, const FlowStat
   return out;
 }
 
+}  // namespace
+
+Eigen::VectorXd undeformed_inertial_forcing(const ModalBlade& B, const rotor::Controls& controls,
+                                            double psi) {
+  // Eq. A10 (/ Ω²): m_x0 = −I_cg θ_c'' − (I_η − I_ζ) sin θ cos θ, θ = θ_s + θ_c, on φ_k — the
+  // moments the root loads' m_x (§3) hold at q = 0 with the control pitch.
+  const ControlPitch tc = control_pitch(controls, psi);
+  Eigen::VectorXd Q = Eigen::VectorXd::Zero(B.mode_count());
+  for (int g = 0; g < static_cast<int>(B.g_radius_m.size()); ++g) {
+    const double th = B.g_pitch_rad(g) + tc.theta;
+    const double mx = -B.g_weight_m(g) * (B.g_inertia_cg_kg_m(g) * tc.accel +
+                                          B.g_propeller_kg_m(g) * std::sin(th) * std::cos(th));
+    Q += mx * B.g_phi.row(g).transpose();
+  }
+  return Q;
+}
+
+namespace {
+
 // q'' of the modal equations (A1) into `qdd`: the explicit right-hand side, then, with
 // noncirculatory airloads, (I + M_a) q'' = rhs (Eq. A9).
 void accelerations(const ElasticRotor& rotor, int k, const FlowState& flow, double psi,
@@ -486,6 +518,7 @@ void accelerations(const ElasticRotor& rotor, int k, const FlowState& flow, doub
   // q'' = Q/Ω² − (C/Ω) q' − 2 G q' − ν² q (mass-normalised modes).
   qdd = l.generalized_force - B.damping * qd - 2.0 * B.coriolis * qd - B.stiffness * q;
   if (rotor.spec().foreshortening) qdd += foreshortening_coriolis(B, q, qd);
+  if (rotor.spec().inertial_forcing) qdd += undeformed_inertial_forcing(B, flow.controls, psi);
   if (rotor.spec().rotor.aero.noncirculatory) {
     const int n = B.mode_count();
     const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) + l.apparent_mass;

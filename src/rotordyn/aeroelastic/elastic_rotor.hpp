@@ -67,6 +67,11 @@ struct ElasticRotorSpec {
   /// linear model (the rigid rotor's small-angle kinematics have no foreshortening).
   bool foreshortening = true;
   int structural_gauss_points = 4;  ///< per beam element, for the inertial integrals (≥ 2)
+  /// Inertial forcing of the control pitch in the modal equations (Eq. A10: the propeller
+  /// moment −Ω²(I_η − I_ζ) sin θ cos θ at the total pitch θ = θ_s + θ_c and the pitch inertia
+  /// −I_cg Ω² θ_c'' on the twist of each mode) and θ_c in the same terms of the inertial hub
+  /// loads. false: the twist is forced by the airloads only (the model before 2026-12-23).
+  bool inertial_forcing = true;
 };
 
 /// One blade reduced to its modes: matrices of the modal equations (nondimensional by Ω, time
@@ -166,6 +171,13 @@ BladeAzimuthLoads blade_azimuth_loads(const ElasticRotor& rotor, int k, const Fl
 Eigen::VectorXd modal_accelerations(const ElasticRotor& rotor, int k, const FlowState& flow,
                                     double psi_blade_rad, const Eigen::VectorXd& q,
                                     const Eigen::VectorXd& qd);
+
+/// Eq. A10 / Ω²: generalized forces of the inertial pitch moments of the undeformed blade `blade`
+/// at its own azimuth psi_blade_rad, every section at the pitch θ = θ_s(r) + θ_c(ψ) (θ_s: the beam
+/// element's pitch; θ_c = θ0 + θ1c cos ψ + θ1s sin ψ): −Ω²[(I_η − I_ζ) sin θ cos θ + I_cg θ_c'']
+/// on the twist φ_k of each mode.
+Eigen::VectorXd undeformed_inertial_forcing(const ModalBlade& blade,
+                                            const rotor::Controls& controls, double psi_blade_rad);
 
 /// Generalized Coriolis force of the foreshortening (ElasticRotorSpec::foreshortening) / Ω²,
 /// added to q'' in the modal equations (docs/theory/aeroelastic-rotor.md, Eq. A1b).

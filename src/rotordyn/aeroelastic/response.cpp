@@ -549,6 +549,7 @@ ElasticRotorResponse solve_elastic_response(const ElasticRotor& r, const rotor::
     if (reuse && k > 0) {
       br.aerodynamic_power_W = b0.aerodynamic_power_W;
       br.damper_power_W = b0.damper_power_W;
+      br.pitch_inertia_power_W = b0.pitch_inertia_power_W;
     }
     for (int j = 0; j < M; ++j) {
       const auto js = static_cast<std::size_t>(j);
@@ -572,6 +573,9 @@ ElasticRotorResponse solve_elastic_response(const ElasticRotor& r, const rotor::
         br.aerodynamic_power_W += l.aerodynamic_power_W / M;
         // Dissipation q̇ᵀ C q̇ with q̇ = Ω q', C = Ω·damping: Ω³ q'ᵀ damping q'.
         br.damper_power_W += Om * Om * Om * qd.dot(B.damping * qd) / M;
+        if (r.spec().inertial_forcing)  // Eq. A10 on the twist, Ω³ q'ᵀ Q0/Ω²
+          br.pitch_inertia_power_W +=
+              Om * Om * Om * qd.dot(undeformed_inertial_forcing(B, flow.controls, psi + off)) / M;
       }
       const rotor::BladeRootLoads& root = br.root[js];
       const std::array<double, 6> a{root.Fx_N,  root.Fy_N,  root.Fz_N,
@@ -597,6 +601,7 @@ ElasticRotorResponse solve_elastic_response(const ElasticRotor& r, const rotor::
     }
     out.aerodynamic_power_W += br.aerodynamic_power_W;
     out.damper_power_W += br.damper_power_W;
+    out.pitch_inertia_power_W += br.pitch_inertia_power_W;
   }
   out.mirrored = sp.rotation == rotor::RotationDirection::kClockwise;
   std::array<std::vector<double>, 6> hc;

@@ -82,6 +82,9 @@ struct ElasticBladeResponse {
   double beta0_rad = 0.0, beta1c_rad = 0.0, beta1s_rad = 0.0;
   double aerodynamic_power_W = 0.0;  ///< mean power of the airloads on this blade
   double damper_power_W = 0.0;       ///< mean power dissipated by its dampers (≥ 0)
+  /// Mean power of the inertial pitch forcing (Eq. A10) on the blade's twist: supplied through
+  /// the pitch bearing by the prescribed control pitch (0 without cyclic pitch).
+  double pitch_inertia_power_W = 0.0;
 };
 
 struct ElasticRotorResponse {
@@ -105,6 +108,7 @@ struct ElasticRotorResponse {
   double thrust_N = 0.0, CT = 0.0, torque_Nm = 0.0, power_W = 0.0;  ///< T = Fz, Q = −Mz, P = ΩQ
   double aerodynamic_power_W = 0.0;     ///< Σ blades: mean power of the airloads (< 0: absorbed)
   double damper_power_W = 0.0;          ///< Σ blades: mean dissipation in dampers
+  double pitch_inertia_power_W = 0.0;   ///< Σ blades: ElasticBladeResponse::pitch_inertia_power_W
   ElasticResponseWarmStart warm_start;  ///< to start a nearby response from this one
 };
 

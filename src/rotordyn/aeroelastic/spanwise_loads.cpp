@@ -231,6 +231,16 @@ SpanwiseMoments spanwise_moments(const ElasticRotor& rotor, const rotor::Operati
   Eigen::MatrixXd air;
   for (int j = 0; j < M; ++j) {
     const Eigen::VectorXd q = br.q.col(j), qd = br.qd.col(j), qdd = br.qdd.col(j);
+    // Control pitch θ_c and θ_c'' in the propeller moment and pitch inertia (Eq. A10), as the
+    // root loads and the modal equations.
+    double th_c = 0.0, th_c2 = 0.0;
+    if (rotor.spec().inertial_forcing) {
+      const double pb =
+          response.psi_rad[static_cast<std::size_t>(j)] + out.blade_azimuth_offset_rad;
+      const rotor::Controls& cc = flow.controls;
+      th_c = cc.theta0_rad + cc.theta1c_rad * std::cos(pb) + cc.theta1s_rad * std::sin(pb);
+      th_c2 = -(cc.theta1c_rad * std::cos(pb) + cc.theta1s_rad * std::sin(pb));
+    }
     // Airloads {F_z, F_x, F_r, M_ea} at the stations (the response's own section model; the
     // apparent-mass part, when on, with the response's q'').
     (void)blade_azimuth_loads(
@@ -291,8 +301,10 @@ SpanwiseMoments spanwise_moments(const ElasticRotor& rotor, const rotor::Operati
                         0.0};
           const Vec3 m0 =
               cross({p0.x - c.r_m, p0.y, p0.z}, {mdr * Om2 * p0.x, mdr * Om2 * p0.y, 0.0});
-          M0.x += m0.x - g.weight_m * Om2 * g.propeller_kg_m * std::sin(g.pitch_rad) *
-                             std::cos(g.pitch_rad);
+          M0.x += m0.x - g.weight_m * Om2 *
+                             (g.propeller_kg_m * std::sin(g.pitch_rad + th_c) *
+                                  std::cos(g.pitch_rad + th_c) +
+                              g.inertia_cg_kg_m * th_c2);
           M0.y += m0.y;
           M0.z += m0.z;
           const Vec3 a1 = cross({p0.x - c.r_m, p0.y, p0.z}, f);
@@ -301,10 +313,10 @@ SpanwiseMoments spanwise_moments(const ElasticRotor& rotor, const rotor::Operati
         } else {
           af = cross({p0.x + d.x - c.r_m - dc.x, p0.y + d.y - dc.y, p0.z + d.z - dc.z}, f);
         }
-        const double al = g.pitch_rad + g.phi.dot(q);
-        const double mx =
-            -g.weight_m * Om2 *
-            (g.inertia_cg_kg_m * g.phi.dot(qdd) + g.propeller_kg_m * std::sin(al) * std::cos(al));
+        const double al = g.pitch_rad + th_c + g.phi.dot(q);
+        const double mx = -g.weight_m * Om2 *
+                          (g.inertia_cg_kg_m * (g.phi.dot(qdd) + th_c2) +
+                           g.propeller_kg_m * std::sin(al) * std::cos(al));
         Mc.x += af.x + mx;
         Mc.y += af.y;
         Mc.z += af.z;

@@ -211,6 +211,7 @@ nlohmann::json case_json(const spec::CaseSpec& s, const ElasticCaseResult& c) {
                    {"power_W", x.power_W},
                    {"aerodynamic_power_W", x.aerodynamic_power_W},
                    {"damper_power_W", x.damper_power_W},
+                   {"pitch_inertia_power_W", x.pitch_inertia_power_W},
                    {"rotation", x.mirrored ? "cw (mirrored at the model boundary)" : "ccw"}};
   nlohmann::json blades = nlohmann::json::array();
   for (std::size_t k = 0; k < x.blades.size(); ++k) {

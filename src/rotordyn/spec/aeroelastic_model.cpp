@@ -7,6 +7,7 @@ aeroelastic::ElasticRotorSpec elastic_rotor_spec(const CaseSpec& s, bool baselin
   e.rotor = s.rotor;
   e.root_moments = s.aeroelastic.root_moments;
   e.foreshortening = s.aeroelastic.foreshortening;
+  e.inertial_forcing = s.aeroelastic.inertial_forcing;
   const int N = s.rotor.num_blades;
   const DamageCaseSpec& d = s.aeroelastic.damage;
   bool identical = true;

@@ -111,6 +111,7 @@ void read_aeroelastic(const Section& root, int num_blades, double radius_m, doub
           ? aeroelastic::RootMoments::kHingeReaction
           : aeroelastic::RootMoments::kIntegrated;
   a.foreshortening = s.boolean("foreshortening", true);
+  a.inertial_forcing = s.boolean("inertial_forcing", true);
   a.response = aeroelastic::propulsive_trim_response_options();
   read_response_options(s.section("response"), a.response);
   if (s.has("spanwise_stations")) {

@@ -38,6 +38,7 @@ struct AeroelasticSpec {
   double modal_damping_ratio = 0.0;
   aeroelastic::RootMoments root_moments = aeroelastic::RootMoments::kIntegrated;
   bool foreshortening = true;
+  bool inertial_forcing = true;  ///< Eq. A10: propeller moment and pitch inertia of θ_c
   aeroelastic::ElasticResponseOptions response;
   /// Stations (r/R) of the spanwise moment tables.
   std::vector<double> spanwise_r_over_R;
