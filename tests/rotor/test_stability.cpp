@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "../trim/study_rotor.hpp"
 #include "rotor_test_util.hpp"
 #include "rotordyn/periodic/floquet.hpp"
 #include "rotordyn/rotor/stability.hpp"
@@ -114,34 +115,7 @@ namespace {
 // so Re η_max = ln(|δ_k+1| / |δ_k|) / 2π (Floquet: λ = e^{2πη}; Nayfeh & Mook, Nonlinear
 // Oscillations §3.4).
 TEST(BladeStability, NonSmoothAirloadsFallBackToHsuAndMatchThePerturbationDecay) {
-  RotorSpec spec;
-  {
-    constexpr double kPi = std::numbers::pi;
-    spec.num_blades = 4;
-    spec.radius_m = 5.0;
-    spec.rotor_speed_rad_s = 40.0;
-    spec.chord_root_m = 0.1 * kPi * 5.0 / 4.0;
-    spec.linear_twist_rad = -8.0 * kPi / 180.0;
-    airfoil::LinearAirfoilParams p;
-    p.lift_slope_per_rad = 2.0 * kPi;
-    p.cd0 = 0.0079;
-    spec.airfoils = airfoil::SpanwiseAirfoils(std::make_shared<airfoil::LinearAirfoil>(p));
-    spec.mass_input = MassInput::kLockNumber;
-    spec.lock_number = 8.0;
-    spec.lock_density_kg_m3 = 1.225;
-    spec.hinge_offset_m = 0.25;
-    spec.flap_frequency_per_rev = 1.04;
-    spec.inflow_model = InflowModel::kUniformMomentum;
-    spec.aero.radial_stations = 24;
-    spec.aero.azimuth_steps = 36;
-    spec.blade_model = BladeModel::kRigidFlapLagTorsion;
-    spec.lag_frequency_per_rev = 0.3;
-    spec.pitch_frequency_per_rev = 4.0;
-    spec.pitch_inertia_kg_m2 = 0.05;
-    const RotorModel probe(spec);
-    spec.lag_damper_Nms_rad = 2.0 * 0.1 * probe.hinge_inertia().flap_inertia_kg_m2 * 40.0 * 0.3;
-    spec.pitch_damper_Nms_rad = 2.0 * 0.02 * spec.pitch_inertia_kg_m2 * 40.0 * 4.0;
-  }
+  const RotorSpec spec = trim::testing::study_rotor(1.04, true, 0.3, 0.1);
   const RotorModel model(spec);
   OperatingPoint op;
   op.alpha_shaft_rad = 3.0 * std::numbers::pi / 180.0;

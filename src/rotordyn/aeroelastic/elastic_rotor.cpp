@@ -23,17 +23,20 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
   throw InputError({{}, 0, 0, key}, expected);
 }
 
+}  // namespace
+
 // Global DOF of element e's local DOF i (beam_element.hpp local order: end node 1, end node 2,
 // interior φ(1/2), u(1/3), u(2/3)).
+namespace {
 int global_dof(int n_elements, int e, int i) {
   if (i < blade::kBeamNodeDofs) return blade::beam_node_dof(e, static_cast<blade::BeamNodeDof>(i));
   if (i < 2 * blade::kBeamNodeDofs)
     return blade::beam_node_dof(e + 1, static_cast<blade::BeamNodeDof>(i - blade::kBeamNodeDofs));
   return blade::beam_interior_dof(n_elements, e, i - 2 * blade::kBeamNodeDofs);
 }
+}  // namespace
 
-// Element-local DOF vectors of every selected mode (15 × n_modes) for element e.
-Eigen::Matrix<double, blade::kBeamElementDofs, Eigen::Dynamic> local_shapes(
+Eigen::Matrix<double, blade::kBeamElementDofs, Eigen::Dynamic> modal_element_shapes(
     const std::vector<blade::BeamMode>& modes, int n_elements, int e) {
   Eigen::Matrix<double, blade::kBeamElementDofs, Eigen::Dynamic> L(blade::kBeamElementDofs,
                                                                    static_cast<int>(modes.size()));
@@ -42,6 +45,8 @@ Eigen::Matrix<double, blade::kBeamElementDofs, Eigen::Dynamic> local_shapes(
       L(i, k) = modes[static_cast<std::size_t>(k)].shape(global_dof(n_elements, e, i));
   return L;
 }
+
+namespace {
 
 void validate_beam(const blade::BeamBlade& b, double radius_m, const std::string& key) {
   if (b.elements.empty()) bad(key + ".beam", "at least one beam element");
@@ -137,7 +142,7 @@ ModalBlade build_modal_blade(const BladeStructureSpec& bs, const rotor::RotorMod
     const double l = beam.elements[static_cast<std::size_t>(e)].length_m;
     const double s = std::clamp((ri - r_in[static_cast<std::size_t>(e)]) / l, 0.0, 1.0);
     const blade::BeamShapeRows rows = blade::beam_shape_rows(s, l);
-    const auto L = local_shapes(mb.modes, ne, e);
+    const auto L = modal_element_shapes(mb.modes, ne, e);
     mb.u.row(i) = rows.u * L;
     mb.v.row(i) = rows.v * L;
     mb.w.row(i) = rows.w * L;
@@ -160,7 +165,7 @@ ModalBlade build_modal_blade(const BladeStructureSpec& bs, const rotor::RotorMod
   for (Eigen::MatrixXd* M : {&mb.g_px, &mb.g_py, &mb.g_pz, &mb.g_phi}) M->resize(Ng, nm);
   for (int e = 0; e < ne; ++e) {
     const blade::BeamSection& sec = beam.elements[static_cast<std::size_t>(e)];
-    const auto L = local_shapes(mb.modes, ne, e);
+    const auto L = modal_element_shapes(mb.modes, ne, e);
     const double l = sec.length_m, th = sec.pitch_rad, eg = sec.cg_offset_m;
     for (int g = 0; g < ng; ++g) {
       const int j = e * ng + g;
@@ -190,7 +195,7 @@ ModalBlade build_modal_blade(const BladeStructureSpec& bs, const rotor::RotorMod
     Eigen::MatrixXd cum = Eigen::MatrixXd::Zero(nm, nm);
     auto slope_products = [&](int e, double a, double b) {  // ∫ over local s ∈ [a, b] (× l)
       const double l = beam.elements[static_cast<std::size_t>(e)].length_m;
-      const auto L = local_shapes(mb.modes, ne, e);
+      const auto L = modal_element_shapes(mb.modes, ne, e);
       Eigen::MatrixXd out = Eigen::MatrixXd::Zero(nm, nm);
       for (int k = 0; k < 4; ++k) {
         const double sk = a + (b - a) * q4.nodes[static_cast<std::size_t>(k)];

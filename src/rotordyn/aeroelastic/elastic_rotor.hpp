@@ -217,6 +217,11 @@ class ElasticRotorSystem : public periodic::PeriodicSystem {
   int dimension_ = 0;
 };
 
+/// Element e's 15 local DOFs (beam_element.hpp order) of every mode, 15 × modes.size(), from the
+/// modes' global shape vectors of a beam with n_elements elements.
+Eigen::Matrix<double, blade::kBeamElementDofs, Eigen::Dynamic> modal_element_shapes(
+    const std::vector<blade::BeamMode>& modes, int n_elements, int e);
+
 /// A beam given in seed 002's nondimensional units (m0 = Ω = R = 1) in SI: lengths × R, mass ×
 /// m0, bending/torsion stiffness × m0Ω²R⁴, EA × m0Ω²R², root springs × m0Ω²R³, lag damper ×
 /// m0ΩR³.

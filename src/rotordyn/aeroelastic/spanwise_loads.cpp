@@ -21,25 +21,6 @@ namespace {
   throw InputError({{}, 0, 0, key}, expected);
 }
 
-// Element-local DOF vectors of the selected modes (15 × n_modes) of element e (local order of
-// beam_element.hpp; the same map as elastic_rotor.cpp's, re-derived from the public DOF maps).
-Eigen::MatrixXd local_shapes(const std::vector<blade::BeamMode>& modes, int n_elements, int e) {
-  Eigen::MatrixXd L(blade::kBeamElementDofs, static_cast<int>(modes.size()));
-  for (int k = 0; k < static_cast<int>(modes.size()); ++k)
-    for (int i = 0; i < blade::kBeamElementDofs; ++i) {
-      int dof = 0;
-      if (i < blade::kBeamNodeDofs)
-        dof = blade::beam_node_dof(e, static_cast<blade::BeamNodeDof>(i));
-      else if (i < 2 * blade::kBeamNodeDofs)
-        dof =
-            blade::beam_node_dof(e + 1, static_cast<blade::BeamNodeDof>(i - blade::kBeamNodeDofs));
-      else
-        dof = blade::beam_interior_dof(n_elements, e, i - 2 * blade::kBeamNodeDofs);
-      L(i, k) = modes[static_cast<std::size_t>(k)].shape(dof);
-    }
-  return L;
-}
-
 // Inertial quadrature point outboard of a station: c.g. displacement per mode, rotating frame
 // (as ModalBlade's Gauss points, elastic_rotor.cpp).
 struct InertialPoint {
@@ -85,7 +66,7 @@ std::vector<Cut> make_cuts(const ElasticRotor& rotor, int k, const std::vector<d
   for (int e = 0; e < ne; ++e) {
     r_in[static_cast<std::size_t>(e)] = r;
     r += beam.elements[static_cast<std::size_t>(e)].length_m;
-    L[static_cast<std::size_t>(e)] = local_shapes(B.modes, ne, e);
+    L[static_cast<std::size_t>(e)] = modal_element_shapes(B.modes, ne, e);
   }
   // Foreshortening S(r) = ∫_{r0}^{r} (w_l' w_m' + v_l' v_m') dρ (4-point Gauss, exact).
   const blade::Quadrature q4 = blade::gauss_legendre(4, 0.0, 1.0);

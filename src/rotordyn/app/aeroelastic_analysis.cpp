@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "rotordyn/aeroelastic/trim.hpp"
+#include "rotordyn/app/trim_json.hpp"
 
 namespace rotordyn::app {
 
@@ -46,17 +47,6 @@ aeroelastic::PropulsiveTrimSpec propulsive_spec(const spec::CaseSpec& s, double 
   return p;
 }
 
-rotor::OperatingPoint given_operating_point(const spec::CaseSpec& s) {
-  rotor::OperatingPoint op;
-  op.airspeed_m_s = s.flight.airspeed_m_s;
-  op.alpha_shaft_rad = s.flight.alpha_shaft_rad;
-  op.phi_shaft_rad = s.flight.phi_shaft_rad;
-  op.climb_speed_m_s = s.flight.climb_speed_m_s;
-  op.density_kg_m3 = s.atmosphere.density_kg_m3;
-  op.speed_of_sound_m_s = s.atmosphere.speed_of_sound_m_s;
-  return op;
-}
-
 // Trim (or respond) one rotor at the case's flight condition. `start`: a converged trim of a
 // nearby rotor or speed to start from (unknowns, Jacobian and response).
 ElasticCaseResult analyse(const spec::CaseSpec& s, bool baseline,
@@ -81,11 +71,11 @@ ElasticCaseResult analyse(const spec::CaseSpec& s, bool baseline,
     const aeroelastic::PropulsiveTrimResult& t = *out.propulsive;
     out.response = t.response;
     out.controls = t.trim.controls;
-    out.operating_point = given_operating_point(s);
+    out.operating_point = spec::operating_point(s);
     out.operating_point.alpha_shaft_rad = t.unknowns[0] + s.flight.flight_path_rad;  // Eq. 3
     out.operating_point.phi_shaft_rad = 0.0;
   } else {
-    out.operating_point = given_operating_point(s);
+    out.operating_point = spec::operating_point(s);
     out.controls = s.controls;
     if (s.trim.kind == spec::TrimSpec::Kind::kWindTunnel) {
       if (progress) *progress << "rotordyn: wind-tunnel trim of the elastic " << which << "...\n";
@@ -126,19 +116,8 @@ nlohmann::json trim_json(const trim::TrimResult& t) {
   tj["iterations"] = t.iterations;
   tj["rotor_evaluations"] = t.evaluations;
   tj["residual_norm"] = io::json_number(t.residual_norm);
-  nlohmann::json res = nlohmann::json::array();
-  for (const trim::NamedResidual& n : t.residuals)
-    res.push_back({{"name", n.name},
-                   {"value", io::json_number(n.value)},
-                   {"unit", n.unit},
-                   {"scaled", io::json_number(n.scaled)},
-                   {"converged", n.converged}});
-  tj["residuals"] = res;
-  nlohmann::json history = nlohmann::json::array();
-  for (const trim::TrimIteration& it : t.history)
-    history.push_back(
-        {{"iteration", it.iteration}, {"residual_norm", io::json_number(it.residual_norm)}});
-  tj["history"] = history;
+  tj["residuals"] = trim_residuals_json(t);
+  tj["history"] = trim_history_json(t);
   tj["message"] = t.message;
   tj["controls_deg"] = {{"theta0", t.controls.theta0_rad * kDeg},
                         {"theta1c", t.controls.theta1c_rad * kDeg},
@@ -331,20 +310,8 @@ void record_tables(const spec::CaseSpec& s, const ElasticCaseResult& c, const st
     dir.add_table(fmt::format("{}spanwise_moments_blade{}.csv", prefix, k + 1), t);
   }
   if (c.propulsive) {
-    const trim::TrimResult& t = c.propulsive->trim;
-    io::CsvTable hist({{"iteration", "-"},
-                       {"residual_norm", "-"},
-                       {"alpha_shaft", "deg"},
-                       {"phi_shaft", "deg"},
-                       {"theta75", "deg"},
-                       {"theta1c", "deg"},
-                       {"theta1s", "deg"}});
-    for (const trim::TrimIteration& it : t.history) {
-      const auto u = [&](std::size_t q) {
-        return q < it.unknowns.size() ? it.unknowns[q] * kDeg : 0.0;
-      };
-      hist.add_row({double(it.iteration), it.residual_norm, u(0), u(1), u(2), u(3), u(4)});
-    }
+    const io::CsvTable hist = trim_convergence_table(
+        c.propulsive->trim, {"alpha_shaft", "phi_shaft", "theta75", "theta1c", "theta1s"});
     dir.add_table(prefix + "trim_convergence.csv", hist);
   }
 }

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "rotordyn/app/trim_json.hpp"
 #include "rotordyn/trim/first_harmonic.hpp"
 #include "rotordyn/trim/seed001.hpp"
 
@@ -21,17 +22,6 @@ constexpr double kDeg = 180.0 / kPi;
 
 bool has_analysis(const spec::CaseSpec& s, const char* name) {
   return std::find(s.analyses.begin(), s.analyses.end(), name) != s.analyses.end();
-}
-
-rotor::OperatingPoint operating_point(const spec::CaseSpec& s) {
-  rotor::OperatingPoint op;
-  op.airspeed_m_s = s.flight.airspeed_m_s;
-  op.alpha_shaft_rad = s.flight.alpha_shaft_rad;
-  op.phi_shaft_rad = s.flight.phi_shaft_rad;
-  op.climb_speed_m_s = s.flight.climb_speed_m_s;
-  op.density_kg_m3 = s.atmosphere.density_kg_m3;
-  op.speed_of_sound_m_s = s.atmosphere.speed_of_sound_m_s;
-  return op;
 }
 
 nlohmann::json loads_json(const rotor::HubLoads& h) {
@@ -377,7 +367,7 @@ CaseOutcome run_case(const spec::CaseSpec& s, std::ostream* progress) {
   const rotor::RotorModel model(s.rotor);
   rotor::Workspace workspace(model);
   out.solidity = model.solidity();
-  out.operating_point = operating_point(s);
+  out.operating_point = spec::operating_point(s);
   rotor::Controls controls = s.controls;
 
   if (has_analysis(s, "trim")) {
@@ -592,22 +582,9 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
     tj["revolutions"] = r.revolutions;
     tj["trim_revolutions"] = t.revolutions;  // integrated by the trim itself (autopilot)
     tj["residual_norm"] = io::json_number(t.residual_norm);
-    nlohmann::json res = nlohmann::json::array();
-    for (const trim::NamedResidual& n : t.residuals) {
-      res.push_back({{"name", n.name},
-                     {"value", io::json_number(n.value)},
-                     {"unit", n.unit},
-                     {"scaled", io::json_number(n.scaled)},
-                     {"converged", n.converged}});
-    }
-    tj["residuals"] = res;
+    tj["residuals"] = trim_residuals_json(t);
     tj["message"] = t.message;
-    nlohmann::json history = nlohmann::json::array();
-    for (const trim::TrimIteration& it : t.history) {
-      history.push_back(
-          {{"iteration", it.iteration}, {"residual_norm", io::json_number(it.residual_norm)}});
-    }
-    tj["history"] = history;  // also trim_convergence.csv, with the unknowns
+    tj["history"] = trim_history_json(t);  // also trim_convergence.csv, with the unknowns
     tj["controls_deg"] = controls_deg;
     if (t.has_tail_rotor) {
       tj["tail_rotor"] = {{"thrust_N", t.tail_rotor_thrust_N}};
@@ -628,17 +605,7 @@ void record_outcome(const spec::CaseSpec& s, const CaseOutcome& o, io::ResultsDi
     tj["CT_over_sigma"] = r.CT / o.solidity;
     j["trim"] = tj;
 
-    io::CsvTable hist({{"iteration", "-"},
-                       {"residual_norm", "-"},
-                       {"theta0", "deg"},
-                       {"theta1c", "deg"},
-                       {"theta1s", "deg"}});
-    for (const trim::TrimIteration& it : t.history) {
-      const auto u = [&](std::size_t k) {
-        return k < it.unknowns.size() ? it.unknowns[k] * kDeg : 0.0;
-      };
-      hist.add_row({double(it.iteration), it.residual_norm, u(0), u(1), u(2)});
-    }
+    const io::CsvTable hist = trim_convergence_table(t, {"theta0", "theta1c", "theta1s"});
     dir.add_table("trim_convergence.csv", hist);
   }
 

@@ -943,6 +943,17 @@ void read_flight_case(const Section& root, CaseSpec& c) {
 
 }  // namespace
 
+rotor::OperatingPoint operating_point(const CaseSpec& s) {
+  rotor::OperatingPoint op;
+  op.airspeed_m_s = s.flight.airspeed_m_s;
+  op.alpha_shaft_rad = s.flight.alpha_shaft_rad;
+  op.phi_shaft_rad = s.flight.phi_shaft_rad;
+  op.climb_speed_m_s = s.flight.climb_speed_m_s;
+  op.density_kg_m3 = s.atmosphere.density_kg_m3;
+  op.speed_of_sound_m_s = s.atmosphere.speed_of_sound_m_s;
+  return op;
+}
+
 CaseSpec read_case(io::CaseFile& file) {
   const Section root = file.root();
   CaseSpec c;

@@ -148,6 +148,10 @@ struct CaseSpec {
   nlohmann::json understood;  ///< the case as understood, SI (rotordyn check)
 };
 
+/// The operating point of `flight:` and `atmosphere:` (wind-tunnel shaft angles; a trim that
+/// solves for the attitude replaces them).
+rotor::OperatingPoint operating_point(const CaseSpec& spec);
+
 /// Reads every section of a loaded case; throws InputError naming file, line, key and what
 /// was expected. Unknown keys anywhere are errors.
 CaseSpec read_case(io::CaseFile& file);
