@@ -185,10 +185,10 @@ TEST(AeroelasticNoncirculatory, ImplicitAccelerationsSatisfyTheModalEquations) {
   const BladeAzimuthLoads full = blade_azimuth_loads(r, 0, flow, psi, q, qd, &qdd);
   ASSERT_EQ(full.apparent_mass.rows(), n);
   // Residual of q'' + (C/Ω) q' + 2G q' + ν² q − N_fs − Q0 = Q(q, q', q'')/Ω² (Eqs A1, A10).
-  const Eigen::VectorXd res = qdd + B.damping * qd + 2.0 * B.coriolis * qd + B.stiffness * q -
-                              foreshortening_coriolis(B, q, qd) -
+  const Eigen::VectorXd res = B.mass * qdd + B.damping * qd + 2.0 * B.coriolis * qd +
+                              B.stiffness * q - foreshortening_coriolis(B, q, qd) -
                               undeformed_inertial_forcing(B, flow.controls, psi) -
-                              full.generalized_force;
+                              B.offset_forcing - full.generalized_force;
   std::printf("|q''| %.4e, |M_a q''| %.4e, residual %.2e\n", qdd.norm(),
               (full.apparent_mass * qdd).norm(), res.norm());
   EXPECT_LT(res.norm(), 1e-12 * qdd.norm());

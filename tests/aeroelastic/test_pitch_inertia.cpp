@@ -1,5 +1,5 @@
-// Inertial forcing of the control pitch (Eq. A10, docs/theory/aeroelastic-rotor.md §1): the
-// propeller moment −Ω²(I_η − I_ζ) sin θ cos θ at the total pitch θ = θ_s + θ_c and the pitch
+// Inertial forcing of the undeformed blade (Eq. A10, docs/theory/aeroelastic-rotor.md §1). A10a:
+// the propeller moment −Ω²(I_η − I_ζ) sin θ cos θ at the total pitch θ = θ_s + θ_c and the pitch
 // inertia −I_cg Ω² θ_c'' force the blade's twist. Reference: the rigid feathering blade on a
 // pitch spring K_φ (Johnson, Helicopter Theory §9.3 "pitch dynamics"; Bramwell, Helicopter
 // Dynamics §8.3, the "tennis-racket" propeller moment), per unit Ω² with ψ = Ωt:
@@ -118,6 +118,43 @@ TEST(PitchInertia, CyclicPitchForcesTheTwistThroughPropellerMomentAndPitchInerti
   // The power the prescribed pitch puts into the twist averages to zero for this undamped,
   // in-phase response (no dissipation to feed).
   EXPECT_LT(std::abs(s.pitch_inertia_power_W), 1e-6);
+}
+
+// Eq. A10b: a chordwise c.g. offset e_g ahead of the elastic axis. The centrifugal force of each
+// element acts along its position vector from the rotor axis, so about the lag hinge at e it has
+// the moment −e mΩ² e_g per unit span (lag-wise): the rigid articulated blade lags by
+//   ζ0 = e ∫ m e_g dr / (e S_b + K_ζ/Ω²),   S_b = ∫ m (r − e) dr
+// (Johnson, Helicopter Theory §9.2, the lag equation's centrifugal spring e S_b; the c.g. offset
+// term from the exact potential −½Ω² Σ m |p|², docs/theory/aeroelastic-rotor.md §1). Uniform
+// stiff blade, no lag spring, vacuum, zero pitch: ζ0 = 2 e_g / (R − e).
+TEST(InertialForcing, ChordwiseCgOffsetLagsTheBladeByTheCentrifugalMoment) {
+  ElasticRotorSpec s;
+  s.rotor = test::uniform_rotor_spec();
+  s.rotor.linear_twist_rad = 0.0;
+  s.rotor.inflow_model = rotor::InflowModel::kPrescribed;
+  s.rotor.prescribed_lambda_i = 0.0;
+  BladeStructureSpec b;
+  b.beam = test::uniform_beam(1e4);
+  constexpr double kEg = 0.02;  // m, ahead of the elastic axis
+  for (blade::BeamSection& e : b.beam.elements) e.cg_offset_m = kEg;
+  b.modes.kind = blade::ModeSelectionRule::Kind::kByType;
+  b.modes.per_type = {1, 1, 0, 0};
+  s.blades = {b};
+  const ElasticRotor r(s);
+  rotor::OperatingPoint op;
+  op.density_kg_m3 = 1e-9;
+  const ElasticRotorResponse x = solve_elastic_response(r, op, {0.0, 0.0, 0.0});
+  ASSERT_TRUE(x.converged) << x.message;
+  const double e = b.beam.root_radius_m, L = 5.0 - e;
+  const double zeta = x.blades[0].tip_lag_m[0] / L;  // lag positive
+  const double expected = 2.0 * kEg / L;
+  std::printf("steady lag %.6f rad, closed form %.6f rad\n", zeta, expected);
+  EXPECT_NEAR(zeta, expected, 2e-3 * expected);
+  // Without Eq. A10b the blade does not lag at all.
+  s.inertial_forcing = false;
+  const ElasticRotor r0(s);
+  const ElasticRotorResponse x0 = solve_elastic_response(r0, op, {0.0, 0.0, 0.0});
+  EXPECT_LT(std::abs(x0.blades[0].tip_lag_m[0] / L), 1e-3 * expected);
 }
 
 }  // namespace

@@ -176,10 +176,12 @@ Eigen::MatrixXd element_shapes(const ModalBlade& B, int ne, int e) {
 //   M_flap = −(EI_ww w'' + EI_vw v_L''),  M_lag = EI_vv v_L'' + EI_vw w'',  M_tor = GJ φ'
 // (v_L = −v lead-positive). Bielawa, Rotary Wing Structural Dynamics and Aeroelasticity §6 /
 // Johnson §16.2: the two agree as the modes converge, force summation converging faster. The
-// azimuthal variation is compared; the mean lag moments differ by the steady centrifugal load
-// of the c.g. offset, mΩ² e_g (lead force) and mΩ²r at e_g (the Gazelle's structural pitch is
-// 0), whose lag moment about the axis at r is −r ∫_r^R mΩ² e_g dρ: the modal equations (A1)
-// do not carry that steady load as forcing, the force summation does (checked to 5 %).
+// azimuthal variation is compared, and the mean lag moments against the steady centrifugal
+// load of the c.g. offset, mΩ² e_g (lead force) and mΩ²r at e_g (the Gazelle's structural pitch
+// is 0), whose lag moment about the axis at r is −r ∫_r^R mΩ² e_g dρ: with the offset forcing of
+// Eq. A10b the response carries it, so the two mean lag moments agree to a small part of it
+// (measured 1.1 % at 0.5R, 16 % at 0.7R with 8/6/4 modes; without A10b the whole of it, 0.4 %
+// and 4 % from 1: the modal response had no steady lag load).
 struct CurvatureAgreement {
   std::array<double, 3> oscillatory{};  // max |FS − curvature| / max |curvature|, mean removed
   double lag_mean_ratio = 0.0;          // (mean FS − mean curvature) / steady c.g. moment
@@ -243,7 +245,7 @@ TEST(SpanwiseMoments, ForceSummationMatchesCurvatureMethodAsModesConverge) {
     EXPECT_LT(many.oscillatory[0], 0.25);
     EXPECT_LT(many.oscillatory[1], 0.1);
     EXPECT_LT(many.oscillatory[2], 0.15);
-    EXPECT_NEAR(many.lag_mean_ratio, 1.0, 0.05);
+    EXPECT_LT(std::abs(many.lag_mean_ratio), 0.2);
     if (x == 0.5) {
       for (std::size_t c = 0; c < 3; ++c) EXPECT_LT(many.oscillatory[c], deck.oscillatory[c]);
     }

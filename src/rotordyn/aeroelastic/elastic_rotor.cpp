@@ -63,7 +63,7 @@ void validate_beam(const blade::BeamBlade& b, double radius_m, const std::string
 }
 
 ModalBlade build_modal_blade(const BladeStructureSpec& bs, const rotor::RotorModel& rm, int ng,
-                             const std::string& key) {
+                             const std::string& key, bool inertial_forcing) {
   const double Om = rm.omega_rad_s(), R = rm.radius_m();
   validate_beam(bs.beam, R, key);
   if (!(bs.modal_damping_ratio >= 0.0) || !std::isfinite(bs.modal_damping_ratio))
@@ -162,7 +162,7 @@ ModalBlade build_modal_blade(const BladeStructureSpec& bs, const rotor::RotorMod
        {&mb.g_radius_m, &mb.g_weight_m, &mb.g_mass_kg_m, &mb.g_cg_lead_m, &mb.g_cg_up_m,
         &mb.g_pitch_rad, &mb.g_inertia_cg_kg_m, &mb.g_propeller_kg_m})
     V->resize(Ng);
-  for (Eigen::MatrixXd* M : {&mb.g_px, &mb.g_py, &mb.g_pz, &mb.g_phi}) M->resize(Ng, nm);
+  for (Eigen::MatrixXd* M : {&mb.g_px, &mb.g_py, &mb.g_pz, &mb.g_phi, &mb.g_pr}) M->resize(Ng, nm);
   for (int e = 0; e < ne; ++e) {
     const blade::BeamSection& sec = beam.elements[static_cast<std::size_t>(e)];
     const auto L = modal_element_shapes(mb.modes, ne, e);
@@ -182,7 +182,12 @@ ModalBlade build_modal_blade(const BladeStructureSpec& bs, const rotor::RotorMod
       mb.g_inertia_cg_kg_m(j) = i_eta + i_zeta;
       mb.g_propeller_kg_m(j) = i_eta - i_zeta;
       const Eigen::RowVectorXd u = rows.u * L, v = rows.v * L, w = rows.w * L, ph = rows.phi * L;
-      mb.g_px.row(j) = u;
+      // Eq. A10b: the section turned by the lag and flap slopes moves its offset c.g. radially,
+      // by e_lead v' − e_up w' (v lag-positive: the slope of the lead displacement is −v').
+      mb.g_pr.row(j) = inertial_forcing ? Eigen::RowVectorXd(eg * std::cos(th) * (rows.dv * L) -
+                                                             eg * std::sin(th) * (rows.dw * L))
+                                        : Eigen::RowVectorXd::Zero(nm);
+      mb.g_px.row(j) = u + mb.g_pr.row(j);
       mb.g_py.row(j) = -v - eg * std::sin(th) * ph;
       mb.g_pz.row(j) = w + eg * std::cos(th) * ph;
       mb.g_phi.row(j) = ph;
@@ -212,6 +217,23 @@ ModalBlade build_modal_blade(const BladeStructureSpec& bs, const rotor::RotorMod
             cum + slope_products(e, 0.0, gq.nodes[static_cast<std::size_t>(g)]);
       cum += slope_products(e, 0.0, 1.0);
     }
+  }
+  // Eq. A10b: modal mass of the radial c.g. motion, and the centrifugal forcing of the offset
+  // c.g. at rest, f0 = mΩ²(r, e_lead, 0), on the c.g. displacements (its radial part on u, the
+  // blade's stretch under the tension the modes are prestressed by, is left out).
+  {
+    const Eigen::VectorXd mw0 = mb.g_mass_kg_m.cwiseProduct(mb.g_weight_m);
+    const Eigen::MatrixXd gu = mb.g_px - mb.g_pr;
+    mb.mass = Eigen::MatrixXd::Identity(nm, nm);
+    mb.offset_forcing = Eigen::VectorXd::Zero(nm);
+    if (inertial_forcing) {
+      mb.mass += gu.transpose() * mw0.asDiagonal() * mb.g_pr +
+                 mb.g_pr.transpose() * mw0.asDiagonal() * gu +
+                 mb.g_pr.transpose() * mw0.asDiagonal() * mb.g_pr;
+      mb.offset_forcing = mb.g_pr.transpose() * mw0.cwiseProduct(mb.g_radius_m) +
+                          mb.g_py.transpose() * mw0.cwiseProduct(mb.g_cg_lead_m);
+    }
+    mb.mass_inverse = mb.mass.inverse();
   }
   // Coriolis matrix of the modes: generalized force of −2mΩ ẑ × ṗ on mode k is
   // −2Ω ∫ m P_k·(ẑ × P_l) q̇_l, ẑ × (a, b, c) = (−b, a, 0).
@@ -243,7 +265,8 @@ ElasticRotor::ElasticRotor(ElasticRotorSpec spec) : spec_(std::move(spec)), roto
                       std::to_string(rs.num_blades) + ")");
   for (std::size_t k = 0; k < nb; ++k)
     blades_.push_back(build_modal_blade(spec_.blades[k], rotor_, spec_.structural_gauss_points,
-                                        "blades[" + std::to_string(k) + "]"));
+                                        "blades[" + std::to_string(k) + "]",
+                                        spec_.inertial_forcing));
   const blade::BeamBlade& b0 = spec_.blades[0].beam;
   double mass = 0.0;
   for (const auto& e : b0.elements) mass += e.mass_kg_m * e.length_m;
@@ -523,8 +546,14 @@ void accelerations(const ElasticRotor& rotor, int k, const FlowState& flow, doub
   // q'' = Q/Ω² − (C/Ω) q' − 2 G q' − ν² q (mass-normalised modes).
   qdd = l.generalized_force - B.damping * qd - 2.0 * B.coriolis * qd - B.stiffness * q;
   if (rotor.spec().foreshortening) qdd += foreshortening_coriolis(B, q, qd);
-  if (rotor.spec().inertial_forcing) qdd += undeformed_inertial_forcing(B, flow.controls, psi);
-  if (rotor.spec().rotor.aero.noncirculatory) {
+  if (rotor.spec().inertial_forcing) {
+    qdd += undeformed_inertial_forcing(B, flow.controls, psi) + B.offset_forcing;
+    // (I + ΔM) q'' = rhs (Eq. A10b), with the apparent mass when on (A9).
+    if (rotor.spec().rotor.aero.noncirculatory)
+      qdd = (B.mass + l.apparent_mass).partialPivLu().solve(Eigen::VectorXd(qdd));
+    else
+      qdd = B.mass_inverse * Eigen::VectorXd(qdd);
+  } else if (rotor.spec().rotor.aero.noncirculatory) {
     const int n = B.mode_count();
     const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) + l.apparent_mass;
     qdd = A.partialPivLu().solve(Eigen::VectorXd(qdd));

@@ -67,10 +67,12 @@ struct ElasticRotorSpec {
   /// linear model (the rigid rotor's small-angle kinematics have no foreshortening).
   bool foreshortening = true;
   int structural_gauss_points = 4;  ///< per beam element, for the inertial integrals (≥ 2)
-  /// Inertial forcing of the control pitch in the modal equations (Eq. A10: the propeller
-  /// moment −Ω²(I_η − I_ζ) sin θ cos θ at the total pitch θ = θ_s + θ_c and the pitch inertia
-  /// −I_cg Ω² θ_c'' on the twist of each mode) and θ_c in the same terms of the inertial hub
-  /// loads. false: the twist is forced by the airloads only (the model before 2026-12-23).
+  /// Inertial forcing of the undeformed blade in the modal equations: the propeller moment
+  /// −Ω²(I_η − I_ζ) sin θ cos θ at the total pitch θ = θ_s + θ_c and the pitch inertia
+  /// −I_cg Ω² θ_c'' on the twist of each mode (Eq. A10a), θ_c in the same terms of the inertial
+  /// hub loads; and the centrifugal loads of the chordwise c.g. offset with the radial c.g.
+  /// motion of the section rotation by the slopes in the c.g. kinematics (Eq. A10b). false: the
+  /// modes are forced by the airloads only (the model before 2026-12-23).
   bool inertial_forcing = true;
 };
 
@@ -98,6 +100,15 @@ struct ModalBlade {
   Eigen::VectorXd g_inertia_cg_kg_m;  ///< I_η + I_ζ about the c.g. (torsional rotary inertia)
   Eigen::VectorXd g_propeller_kg_m;   ///< I_η − I_ζ about the c.g. (propeller moment)
   Eigen::MatrixXd g_px, g_py, g_pz, g_phi;  ///< Ng × n_modes
+  /// Part of g_px from the section's rotation by the bending slopes, e_lead v' − e_up w'
+  /// (ElasticRotorSpec::inertial_forcing; zero without it), Ng × n_modes.
+  Eigen::MatrixXd g_pr;
+  /// Modal mass I + ΔM, ΔM = Σ m (u p_rᵀ + p_r uᵀ + p_r p_rᵀ) of the radial c.g. motion the beam
+  /// mass matrix leaves out, and its inverse (identity without inertial_forcing).
+  Eigen::MatrixXd mass, mass_inverse;
+  /// Centrifugal forcing of the undeformed c.g. offset / Ω², Σ m (r p_r,k + e_lead P_y,k) (Eq.
+  /// A10b; zero without inertial_forcing).
+  Eigen::VectorXd offset_forcing;
   /// Foreshortening tensor at each Gauss point: S_lm(r) = ∫_{r0}^{r} (w_l' w_m' + v_l' v_m') dρ,
   /// u_F = −½ qᵀ S q (n_modes × n_modes each).
   std::vector<Eigen::MatrixXd> g_foreshortening;

@@ -105,6 +105,8 @@ std::vector<Cut> make_cuts(const ElasticRotor& rotor, int k, const std::vector<d
     p.propeller_kg_m = i_eta - i_zeta;
     const Eigen::RowVectorXd ph = rows.phi * Le;
     p.px = rows.u * Le;
+    if (rotor.spec().inertial_forcing)  // Eq. A10b: radial c.g. motion of the section rotation
+      p.px += eg * std::cos(th) * (rows.dv * Le) - eg * std::sin(th) * (rows.dw * Le);
     p.py = -(rows.v * Le) - eg * std::sin(th) * ph;
     p.pz = rows.w * Le + eg * std::cos(th) * ph;
     p.phi = ph;
