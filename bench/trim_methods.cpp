@@ -4,7 +4,7 @@
 // and failures. Writes trim_methods_study.csv (and a summary on stdout); plot it with
 //   /usr/bin/python3 tools/plot_trim_methods.py trim_methods_study.csv
 //
-//   trim_methods [--quick] [--blade NAME] [--mu-min MU] [--mu-max MU] [--out FILE]
+//   trim_methods [--quick] [--blade NAME] [--mu-min MU] [--mu-max MU] [--budget REVS] [--out FILE]
 //
 // Budget: 1000 revolution-equivalents per method and case (a marching response is capped at
 // 400 revolutions and the rest of it). Grid (full): μ = 0, 0.05, …, 0.5; C_T/σ = 0.06, 0.10; α_s =
@@ -47,8 +47,8 @@ using namespace rotordyn;
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kRho = trim::testing::kStudyDensity_kg_m3;
-constexpr double kBudgetRevs = 1000.0;  // revolution-equivalents per method and case
-constexpr int kResponseRevs = 400;      // revolutions of one marching response at most
+double budget_revs = 1000.0;        // revolution-equivalents per method and case (--budget)
+constexpr int kResponseRevs = 400;  // revolutions of one marching response at most
 
 struct Blade {
   std::string name;
@@ -97,10 +97,12 @@ int main(int argc, char** argv) {
       mu_min = std::stod(argv[++i]);
     } else if (a == "--mu-max" && i + 1 < argc) {
       mu_max = std::stod(argv[++i]);
+    } else if (a == "--budget" && i + 1 < argc) {
+      budget_revs = std::stod(argv[++i]);
     } else {
       std::fprintf(stderr,
                    "usage: trim_methods [--quick] [--blade NAME] [--mu-min MU] [--mu-max MU] "
-                   "[--out FILE]\n");
+                   "[--budget REVS] [--out FILE]\n");
       return 2;
     }
   }
@@ -156,11 +158,11 @@ int main(int argc, char** argv) {
               ro.method = m.response;
               ro.anderson_depth = m.anderson_depth;
               rotor::Workspace ws(model);
-              // Budget: a method that has spent kBudgetRevs revolution-equivalents on a case is
+              // Budget: a method that has spent budget_revs revolution-equivalents on a case is
               // stopped at its next rotor evaluation and counted as a failure (reported in the
               // CSV message column), so one stalled method cannot stall the study.
               const long budget =
-                  static_cast<long>(kBudgetRevs * 4.0 * 10.0 * model.azimuth_steps());
+                  static_cast<long>(budget_revs * 4.0 * 10.0 * model.azimuth_steps());
               const double per_rev = 4.0 * 10.0 * model.azimuth_steps();
               const trim::RotorEvaluator ev = [&](const rotor::OperatingPoint& op,
                                                   const rotor::Controls& c) {
@@ -184,7 +186,7 @@ int main(int argc, char** argv) {
               };
               trim::TrimOptions o;
               o.method = m.trim_method;
-              o.max_revolutions = static_cast<int>(kBudgetRevs);  // autopilot: the same budget
+              o.max_revolutions = static_cast<int>(budget_revs);  // autopilot: the same budget
               o.approximation = trim::first_harmonic_approximation(model, kRho, 340.294);
               const auto t0 = std::chrono::steady_clock::now();
               trim::TrimResult r;
@@ -221,9 +223,13 @@ int main(int argc, char** argv) {
               if (!std::isnan(max_decay)) break;
               try {
                 rotor::Workspace ws(model);
-                const rotor::ResponseOptions ro;
-                const rotor::RotorResponse resp =
+                rotor::ResponseOptions ro;
+                rotor::RotorResponse resp =
                     rotor::solve_response(model, w.operating_point, r.controls, ro, ws);
+                if (!resp.converged) {  // e.g. where harmonic balance failed: by shooting
+                  ro.method = rotor::ResponseMethod::kShooting;
+                  resp = rotor::solve_response(model, w.operating_point, r.controls, ro, ws);
+                }
                 if (resp.converged) {
                   // rotor::blade_stability falls back to Hsu's method where the integrated
                   // monodromy does not converge (non-smooth A(ψ); docs/theory/floquet.md).
