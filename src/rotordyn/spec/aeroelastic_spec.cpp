@@ -100,7 +100,7 @@ double length_or_ratio(const Section& s, const std::string& key, double R, Range
 
 }  // namespace
 
-void read_aeroelastic(const Section& root, int num_blades, double radius_m, double root_r_over_R,
+void read_aeroelastic(const Section& root, int num_blades, double root_r_over_R,
                       AeroelasticSpec& a) {
   const Section s = root.section("aeroelastic");
   a.present = true;
@@ -128,7 +128,6 @@ void read_aeroelastic(const Section& root, int num_blades, double radius_m, doub
       a.spanwise_r_over_R.push_back(root_r_over_R + (1.0 - root_r_over_R) * i / 20.0);
   }
   s.finish();
-  (void)radius_m;
   if (root.has("damage")) read_damage_case(root.section("damage"), num_blades, a.damage);
 }
 

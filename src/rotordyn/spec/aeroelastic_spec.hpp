@@ -50,10 +50,10 @@ struct AeroelasticSpec {
   std::vector<double> sweep_mu;  ///< trim.sweep_mu: propulsive trims at these μ, chained
 };
 
-/// Reads `aeroelastic:` (and `damage:`) from the case root. `num_blades`, `radius_m` and the
-/// blade root r0 validate the damage; `root_r_over_R` is the first spanwise station.
-void read_aeroelastic(const io::Section& root, int num_blades, double radius_m,
-                      double root_r_over_R, AeroelasticSpec& a);
+/// Reads `aeroelastic:` (and `damage:`) from the case root. `num_blades` bounds damage.blade;
+/// `root_r_over_R` (the beam root) is the first spanwise station.
+void read_aeroelastic(const io::Section& root, int num_blades, double root_r_over_R,
+                      AeroelasticSpec& a);
 /// Reads `helicopter:` (propulsive trim data).
 aeroelastic::PropulsiveHelicopter read_helicopter(const io::Section& s, double radius_m);
 /// Reads the propulsive keys of `trim:` (tolerance, max_iterations, jacobian, perturbation,

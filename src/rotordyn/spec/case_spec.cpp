@@ -863,7 +863,7 @@ void read_aeroelastic_sections(const Section& root, CaseSpec& c) {
               "a 'rotor.structure:' section (the elastic blade) for the 'aeroelastic:' model");
   }
   const double R = c.rotor.radius_m;
-  read_aeroelastic(root, c.rotor.num_blades, R, c.structure.blade.root_radius_m / R, c.aeroelastic);
+  read_aeroelastic(root, c.rotor.num_blades, c.structure.blade.root_radius_m / R, c.aeroelastic);
   if (propulsive) {
     c.trim.kind = TrimSpec::Kind::kPropulsive;
     const Section t = root.section("trim");
