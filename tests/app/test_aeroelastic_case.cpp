@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "cli_test_util.hpp"
 #include "rotordyn/aeroelastic/gazelle.hpp"
 #include "rotordyn/aeroelastic/propulsive_trim.hpp"
@@ -195,6 +197,46 @@ TEST(AeroelasticCase, SpeedSweepGivesPowerAndFlappingAgainstMu) {
     EXPECT_GT(t.at(j, t.column_index("total_power")), t.at(j - 1, t.column_index("total_power")));
   const nlohmann::json a = ct::results(dir)["aeroelastic"];
   for (const auto& p : a["sweep"]) EXPECT_TRUE(p["converged"].get<bool>()) << p["mu"];
+}
+
+TEST(AeroelasticCase, WindTunnelTrimAndResponseFromCaseFiles) {
+  // The elastic rotor's wind-tunnel trim (docs/theory/aeroelastic-rotor.md §7) from a case file:
+  // the answer meets its own targets, C_T/σ = 0.07 (σ = N c/(πR) of blade.yaml) and zero
+  // first-harmonic tip flap; a response at the trimmed controls reproduces the trim's C_T.
+  const std::string base = std::string(ROTORDYN_SOURCE_DIR) + "/examples/gazelle/blade.yaml";
+  const auto trim_case = ct::write_case(
+      "wt.yaml", "extends: " + base +
+                     "\nanalysis: [trim]\naeroelastic: {modes: {flap: 2, lag: 2, torsion: 1}}\n"
+                     "trim: {type: wind-tunnel, CT_over_sigma: 0.07}\n"
+                     "flight: {mu: 0.25, shaft_angle: \"5 deg\"}\n");
+  const auto dir = ct::scratch("wt");
+  const ct::RunResult r = ct::run("-q run " + trim_case.string() + " -o " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json a = ct::results(dir)["aeroelastic"];
+  ASSERT_TRUE(a["trim"]["converged"].get<bool>());
+  const double sigma = 3.0 * 1.17 / (std::numbers::pi * 17.5);
+  EXPECT_NEAR(a["response"]["CT"].get<double>() / sigma, 0.07, 1e-6);
+  const auto& tip = a["blades"][0]["tip_flap_deg"];
+  EXPECT_LT(std::abs(tip["beta1c"].get<double>()), 1e-4);
+  EXPECT_LT(std::abs(tip["beta1s"].get<double>()), 1e-4);
+  // The response analysis at those controls gives the same thrust.
+  const auto& c = a["controls_deg"];
+  const auto resp_case = ct::write_case(
+      "resp.yaml",
+      "extends: " + base +
+          "\nanalysis: [response]\naeroelastic: {modes: {flap: 2, lag: 2, "
+          "torsion: 1}}\nflight: {mu: 0.25, shaft_angle: \"5 deg\"}\n" +
+          fmt::format("controls: {{theta0_deg: {:.12g}, theta1c_deg: {:.12g}, theta1s_deg: "
+                      "{:.12g}}}\n",
+                      c["theta0"].get<double>(), c["theta1c"].get<double>(),
+                      c["theta1s"].get<double>()));
+  const auto dir2 = ct::scratch("resp");
+  const ct::RunResult r2 = ct::run("-q run " + resp_case.string() + " -o " + dir2.string());
+  ASSERT_EQ(r2.status, 0) << r2.err;
+  const nlohmann::json b = ct::results(dir2)["aeroelastic"];
+  EXPECT_FALSE(b.contains("trim"));
+  EXPECT_NEAR(b["response"]["CT"].get<double>(), a["response"]["CT"].get<double>(),
+              1e-6 * a["response"]["CT"].get<double>());
 }
 
 TEST(AeroelasticCase, NonConvergenceExitsOne) {
