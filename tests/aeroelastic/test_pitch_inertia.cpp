@@ -8,6 +8,7 @@
 // modes linear about θ_s (= 0 here): (I_f d²/dψ² + K_φ/Ω² + I_p) φ = −I_p ½ sin 2θ_c − I_f θ_c''.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -25,23 +26,32 @@ constexpr double kPitchSpring = 100.0;  // N m/rad: soft, so the propeller momen
 // offset) stiff in bending and torsion (× 1e4), on a soft pitch spring: its torsion mode is the
 // rigid feathering motion. In near vacuum (ρ = 1e-9 kg/m³, prescribed zero inflow) the airloads
 // vanish.
+// The untwisted uniform rotor with no inflow and one stiff (× 1e4) blade of the given modes.
+ElasticRotorSpec stiff_vacuum_spec(const BladeStructureSpec& blade_with_modes) {
+  ElasticRotorSpec s;
+  s.rotor = test::uniform_rotor_spec();
+  s.rotor.linear_twist_rad = 0.0;
+  s.rotor.inflow_model = rotor::InflowModel::kPrescribed;
+  s.rotor.prescribed_lambda_i = 0.0;
+  s.blades = {blade_with_modes};
+  return s;
+}
+BladeStructureSpec stiff_blade(std::array<int, 4> modes_per_type) {
+  BladeStructureSpec b;
+  b.beam = test::uniform_beam(1e4);
+  b.modes.kind = blade::ModeSelectionRule::Kind::kByType;
+  b.modes.per_type = modes_per_type;
+  return b;
+}
+
 struct Feathering {
   ElasticRotor rotor;
   double I_f = 0.0, I_p = 0.0;
   Feathering()
       : rotor([] {
-          ElasticRotorSpec s;
-          s.rotor = test::uniform_rotor_spec();
-          s.rotor.linear_twist_rad = 0.0;
-          s.rotor.inflow_model = rotor::InflowModel::kPrescribed;
-          s.rotor.prescribed_lambda_i = 0.0;
-          BladeStructureSpec b;
-          b.beam = test::uniform_beam(1e4);
+          BladeStructureSpec b = stiff_blade({1, 0, 1, 0});
           b.beam.root.pitch_spring_Nm_rad = kPitchSpring;
-          b.modes.kind = blade::ModeSelectionRule::Kind::kByType;
-          b.modes.per_type = {1, 0, 1, 0};
-          s.blades = {b};
-          return s;
+          return stiff_vacuum_spec(b);
         }()) {
     for (const blade::BeamSection& e : rotor.spec().blades[0].beam.elements) {
       const double i_eta = e.mass_kg_m * e.km2_m * e.km2_m,
@@ -128,18 +138,10 @@ TEST(PitchInertia, CyclicPitchForcesTheTwistThroughPropellerMomentAndPitchInerti
 // term from the exact potential −½Ω² Σ m |p|², docs/theory/aeroelastic-rotor.md §1). Uniform
 // stiff blade, no lag spring, vacuum, zero pitch: ζ0 = 2 e_g / (R − e).
 TEST(InertialForcing, ChordwiseCgOffsetLagsTheBladeByTheCentrifugalMoment) {
-  ElasticRotorSpec s;
-  s.rotor = test::uniform_rotor_spec();
-  s.rotor.linear_twist_rad = 0.0;
-  s.rotor.inflow_model = rotor::InflowModel::kPrescribed;
-  s.rotor.prescribed_lambda_i = 0.0;
-  BladeStructureSpec b;
-  b.beam = test::uniform_beam(1e4);
+  BladeStructureSpec b = stiff_blade({1, 1, 0, 0});
   constexpr double kEg = 0.02;  // m, ahead of the elastic axis
   for (blade::BeamSection& e : b.beam.elements) e.cg_offset_m = kEg;
-  b.modes.kind = blade::ModeSelectionRule::Kind::kByType;
-  b.modes.per_type = {1, 1, 0, 0};
-  s.blades = {b};
+  ElasticRotorSpec s = stiff_vacuum_spec(b);
   const ElasticRotor r(s);
   rotor::OperatingPoint op;
   op.density_kg_m3 = 1e-9;

@@ -7,9 +7,11 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <string>
 
 #include "rotordyn/airfoil/linear_airfoil.hpp"
 #include "rotordyn/rotor/rotor.hpp"
+#include "rotordyn/trim/first_harmonic.hpp"
 #include "rotordyn/trim/trim.hpp"
 
 namespace rotordyn::trim::testing {
@@ -68,6 +70,43 @@ inline WindTunnelTrimSpec study_case(const rotor::RotorModel& m, double mu, doub
   w.thrust_value = ct_sigma;
   w.solidity = m.solidity();
   return w;
+}
+
+/// A wind-tunnel trim of a study case and its cost in revolution-equivalents (blade-equation
+/// evaluations / (4 RK4 stages · 10 Nψ steps), the study's unit), from the first-harmonic start.
+struct StudyTrimRun {
+  TrimResult result;
+  double revolution_equivalents = 0.0;
+};
+struct StudyTrimSettings {
+  int anderson_depth = 5;  ///< rotor::ResponseOptions default
+  int max_revolutions = 200;
+  bool continuation = true;
+};
+inline StudyTrimRun study_trim(const rotor::RotorModel& m, const WindTunnelTrimSpec& w,
+                               rotor::ResponseMethod response, const std::string& method,
+                               const StudyTrimSettings& settings = {}) {
+  rotor::Workspace ws(m);
+  rotor::ResponseOptions ro;
+  ro.method = response;
+  ro.anderson_depth = settings.anderson_depth;
+  const RotorEvaluator ev = [&](const rotor::OperatingPoint& op, const rotor::Controls& c) {
+    return rotor::evaluate(m, op, c, ro, ws);
+  };
+  const CoupledTrimSolver cp = [&](const rotor::OperatingPoint& op, const rotor::Controls& c0,
+                                   const rotor::CoupledTrimTargets& t) {
+    return rotor::solve_coupled_trim(m, op, c0, t, ro, ws);
+  };
+  TrimOptions o;
+  o.method = method;
+  o.max_revolutions = settings.max_revolutions;
+  o.airspeed_continuation = settings.continuation;
+  o.approximation = first_harmonic_approximation(m, kStudyDensity_kg_m3, 340.294);
+  StudyTrimRun r;
+  r.result = trim_wind_tunnel(ev, w, o, cp);
+  r.revolution_equivalents =
+      static_cast<double>(ws.azimuth_evaluations()) / (4.0 * 10.0 * m.azimuth_steps());
+  return r;
 }
 
 }  // namespace rotordyn::trim::testing

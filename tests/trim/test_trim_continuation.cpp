@@ -25,7 +25,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
-constexpr double kRho = 1.225;
 
 // The study rotor (tests/trim/study_rotor.hpp) with its "lag-damper-10pct" flap–lag–torsion
 // blade: ν_β = 1.04, ν_ζ = 0.3 with 10 % lag damping, torsion ν_φ = 4 with 2 % damping.
@@ -34,32 +33,13 @@ rotor::RotorSpec lag_damper_blade() {
 }
 using rotordyn::trim::testing::study_case;
 
-struct TrimRun {
-  TrimResult result;
-  double revolution_equivalents = 0.0;  // blade-equation evaluations / (4 · 10 Nψ)
-};
+using TrimRun = rotordyn::trim::testing::StudyTrimRun;
 
 TrimRun trim_with(const rotor::RotorModel& m, rotor::ResponseMethod response,
                   const std::string& method, const WindTunnelTrimSpec& w, bool continuation) {
-  rotor::Workspace ws(m);
-  rotor::ResponseOptions ro;
-  ro.method = response;
-  const RotorEvaluator ev = [&](const rotor::OperatingPoint& op, const rotor::Controls& c) {
-    return rotor::evaluate(m, op, c, ro, ws);
-  };
-  const CoupledTrimSolver cp = [&](const rotor::OperatingPoint& op, const rotor::Controls& c0,
-                                   const rotor::CoupledTrimTargets& t) {
-    return rotor::solve_coupled_trim(m, op, c0, t, ro, ws);
-  };
-  TrimOptions o;
-  o.method = method;
-  o.approximation = first_harmonic_approximation(m, kRho, 340.294);
-  o.airspeed_continuation = continuation;
-  TrimRun r;
-  r.result = trim_wind_tunnel(ev, w, o, cp);
-  r.revolution_equivalents =
-      static_cast<double>(ws.azimuth_evaluations()) / (4.0 * 10.0 * m.azimuth_steps());
-  return r;
+  rotordyn::trim::testing::StudyTrimSettings s;
+  s.continuation = continuation;
+  return rotordyn::trim::testing::study_trim(m, w, response, method, s);
 }
 
 // μ = 0.35, C_T/σ = 0.10, α_s = +3° on the 10 % lag-damper blade (a study case, bench/

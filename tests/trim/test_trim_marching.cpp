@@ -22,7 +22,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
-constexpr double kRho = 1.225;
 
 // The study rotor (tests/trim/study_rotor.hpp), "hingeless" flap–lag–torsion blade ν_β = 1.12,
 // ν_ζ = 0.7 with the given lag damping ratio, torsion ν_φ = 4 with 2 % damping (or the
@@ -33,34 +32,15 @@ rotor::RotorSpec study_blade(double lag_damping_ratio, bool flap_lag_torsion = t
 }
 using rotordyn::trim::testing::study_case;
 
-struct TrimRun {
-  TrimResult result;
-  double revolution_equivalents = 0.0;  // blade-equation evaluations / (4 · 10 Nψ)
-};
+using TrimRun = rotordyn::trim::testing::StudyTrimRun;
 
 TrimRun trim_with(const rotor::RotorModel& m, rotor::ResponseMethod response,
                   const std::string& method, int anderson_depth, const WindTunnelTrimSpec& w,
                   int max_revolutions = 200) {
-  rotor::Workspace ws(m);
-  rotor::ResponseOptions ro;
-  ro.method = response;
-  ro.anderson_depth = anderson_depth;
-  const RotorEvaluator ev = [&](const rotor::OperatingPoint& op, const rotor::Controls& c) {
-    return rotor::evaluate(m, op, c, ro, ws);
-  };
-  const CoupledTrimSolver cp = [&](const rotor::OperatingPoint& op, const rotor::Controls& c0,
-                                   const rotor::CoupledTrimTargets& t) {
-    return rotor::solve_coupled_trim(m, op, c0, t, ro, ws);
-  };
-  TrimOptions o;
-  o.method = method;
-  o.max_revolutions = max_revolutions;
-  o.approximation = first_harmonic_approximation(m, kRho, 340.294);
-  TrimRun r;
-  r.result = trim_wind_tunnel(ev, w, o, cp);
-  r.revolution_equivalents =
-      static_cast<double>(ws.azimuth_evaluations()) / (4.0 * 10.0 * m.azimuth_steps());
-  return r;
+  rotordyn::trim::testing::StudyTrimSettings s;
+  s.anderson_depth = anderson_depth;
+  s.max_revolutions = max_revolutions;
+  return rotordyn::trim::testing::study_trim(m, w, response, method, s);
 }
 
 // Hingeless blade with 0.1 % lag damping (transient e^{−2π·0.001·0.7} = 0.9956 per revolution),

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "rotordyn/aeroelastic/vec3.hpp"
 #include "rotordyn/blade/quadrature.hpp"
 #include "rotordyn/core/error.hpp"
 #include "rotordyn/inflow/inflow.hpp"
@@ -218,6 +219,16 @@ ModalBlade build_modal_blade(const BladeStructureSpec& bs, const rotor::RotorMod
       cum += slope_products(e, 0.0, 1.0);
     }
   }
+  // Eq. A10a span integrals: ∫ (I_η − I_ζ) ½ {sin, cos} 2θ_s φ_k dr and ∫ I_cg φ_k dr.
+  {
+    const Eigen::VectorXd w = mb.g_weight_m;
+    const Eigen::VectorXd prop = w.cwiseProduct(mb.g_propeller_kg_m);
+    const Eigen::VectorXd s2 = (2.0 * mb.g_pitch_rad.array()).sin().matrix();
+    const Eigen::VectorXd c2 = (2.0 * mb.g_pitch_rad.array()).cos().matrix();
+    mb.propeller_forcing_sin = mb.g_phi.transpose() * (0.5 * prop.cwiseProduct(s2));
+    mb.propeller_forcing_cos = mb.g_phi.transpose() * (0.5 * prop.cwiseProduct(c2));
+    mb.pitch_inertia = mb.g_phi.transpose() * w.cwiseProduct(mb.g_inertia_cg_kg_m);
+  }
   // Eq. A10b: modal mass of the radial c.g. motion, and the centrifugal forcing of the offset
   // c.g. at rest, f0 = mΩ²(r, e_lead, 0), on the c.g. displacements (its radial part on u, the
   // blade's stretch under the tension the modes are prestressed by, is left out).
@@ -243,15 +254,9 @@ ModalBlade build_modal_blade(const BladeStructureSpec& bs, const rotor::RotorMod
   return mb;
 }
 
-struct Vec3 {
-  double x = 0, y = 0, z = 0;
-};
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double dot(const Vec3& a, const Vec3& b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
+using detail::cross;
+using detail::dot;
+using detail::Vec3;
 
 }  // namespace
 
@@ -521,17 +526,12 @@ BladeAzimuthLoads azimuth_loads(const ElasticRotor& rotor, int k, const FlowStat
 
 Eigen::VectorXd undeformed_inertial_forcing(const ModalBlade& B, const rotor::Controls& controls,
                                             double psi) {
-  // Eq. A10 (/ Ω²): m_x0 = −I_cg θ_c'' − (I_η − I_ζ) sin θ cos θ, θ = θ_s + θ_c, on φ_k — the
-  // moments the root loads' m_x (§3) hold at q = 0 with the control pitch.
+  // Eq. A10a (/ Ω²): m_x0 = −I_cg θ_c'' − (I_η − I_ζ) ½ sin 2(θ_s + θ_c) on φ_k, the moments the
+  // root loads' m_x (§3) hold at q = 0 with the control pitch; ½ sin 2(θ_s + θ_c) = ½ sin 2θ_s
+  // cos 2θ_c + ½ cos 2θ_s sin 2θ_c, with the span integrals precomputed (ModalBlade).
   const ControlPitch tc = control_pitch(controls, psi);
-  Eigen::VectorXd Q = Eigen::VectorXd::Zero(B.mode_count());
-  for (int g = 0; g < static_cast<int>(B.g_radius_m.size()); ++g) {
-    const double th = B.g_pitch_rad(g) + tc.theta;
-    const double mx = -B.g_weight_m(g) * (B.g_inertia_cg_kg_m(g) * tc.accel +
-                                          B.g_propeller_kg_m(g) * std::sin(th) * std::cos(th));
-    Q += mx * B.g_phi.row(g).transpose();
-  }
-  return Q;
+  return -(B.propeller_forcing_sin * std::cos(2.0 * tc.theta) +
+           B.propeller_forcing_cos * std::sin(2.0 * tc.theta) + B.pitch_inertia * tc.accel);
 }
 
 namespace {

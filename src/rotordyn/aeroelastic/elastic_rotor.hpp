@@ -109,6 +109,9 @@ struct ModalBlade {
   /// Centrifugal forcing of the undeformed c.g. offset / Ω², Σ m (r p_r,k + e_lead P_y,k) (Eq.
   /// A10b; zero without inertial_forcing).
   Eigen::VectorXd offset_forcing;
+  /// Eq. A10a span integrals ∫ (I_η − I_ζ) ½ sin 2θ_s φ_k, ∫ (I_η − I_ζ) ½ cos 2θ_s φ_k and
+  /// ∫ I_cg φ_k dr [kg m²] (undeformed_inertial_forcing).
+  Eigen::VectorXd propeller_forcing_sin, propeller_forcing_cos, pitch_inertia;
   /// Foreshortening tensor at each Gauss point: S_lm(r) = ∫_{r0}^{r} (w_l' w_m' + v_l' v_m') dρ,
   /// u_F = −½ qᵀ S q (n_modes × n_modes each).
   std::vector<Eigen::MatrixXd> g_foreshortening;

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "rotordyn/aeroelastic/vec3.hpp"
 #include "rotordyn/blade/beam_element.hpp"
 #include "rotordyn/blade/beam_modes.hpp"
 #include "rotordyn/blade/quadrature.hpp"
@@ -42,15 +43,9 @@ struct Cut {
   std::vector<AeroStrip> strips;
 };
 
-struct Vec3 {
-  double x = 0, y = 0, z = 0;
-};
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double dot(const Vec3& a, const Vec3& b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
+using detail::cross;
+using detail::dot;
+using detail::Vec3;
 
 std::vector<Cut> make_cuts(const ElasticRotor& rotor, int k, const std::vector<double>& xs_cut) {
   const rotor::RotorModel& rm = rotor.rotor();
